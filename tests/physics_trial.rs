@@ -8,17 +8,18 @@ use wasm_bindgen_test::wasm_bindgen_test;
 
 /// The golden set: (object, ix, iy, orientation, seed), successes and each kind of failure.
 ///
-/// Not in the set: the round salt shaker held by its handle (15, 10, 2) with seed 4. It pivots in the
-/// grip and is dropped from 7 cm at the release, a chaotic motion; under wasm its grip gap differed
-/// from native in the 7th digit (0.011879191 vs 0.011879198) right after the close, and the final pose
-/// then diverged. Native runs repeat it exactly. The first difference arises inside the rapier step
-/// (this crate's own trigonometry uses libm), not traced further.
-const GOLDEN_CASES: [(&str, usize, usize, usize, u64); 5] = [
+/// The round salt shaker held by its handle (15, 10, 2), seed 4, pivots in the grip and is dropped from
+/// 7 cm at the release, a chaotic motion that shows any difference at all. It once diverged in wasm (a
+/// grip gap differing in the 7th digit): the catalog built its dome with std's `sin`/`cos`, which round
+/// differently natively (system libm) and in wasm. The catalog uses `libm` now, and the case is back.
+const GOLDEN_CASES: [(&str, usize, usize, usize, u64); 7] = [
     ("ruler", 10, 10, 2, 1),
     ("triangle-block", 10, 10, 0, 2),
     ("garlic-press", 10, 10, 2, 3),
     ("triangle-block", 10, 10, 2, 4),
     ("mug", 3, 3, 1, 5),
+    ("round-salt-shaker", 15, 10, 2, 4),
+    ("packing-tape", 10, 14, 2, 100),
 ];
 
 fn golden_records() -> Vec<TrialRecord> {

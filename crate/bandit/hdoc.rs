@@ -60,14 +60,14 @@ impl Hdoc {
             return f64::INFINITY;
         }
         let t = f64::from(self.pulls.max(1));
-        Hdoc::empirical_mean(a) + (t.ln() / (2.0 * f64::from(a.pulls()))).sqrt()
+        Hdoc::empirical_mean(a) + (libm::log(t) / (2.0 * f64::from(a.pulls()))).sqrt()
     }
 
     /// Half-width `sqrt(ln(4 K n^2 / delta) / (2 n))` of the identification / removal bounds.
     fn confidence_width(&self, n: u32) -> f64 {
         let n = f64::from(n);
         let k = self.arms.len() as f64;
-        ((4.0 * k * n * n / self.delta).ln() / (2.0 * n)).sqrt()
+        (libm::log(4.0 * k * n * n / self.delta) / (2.0 * n)).sqrt()
     }
 
     /// The identification / removal verdict on an arm.

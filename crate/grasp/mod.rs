@@ -101,7 +101,7 @@ pub fn cell_centre_m(i: usize) -> f32 {
 /// The closing direction of orientation `o` as a unit vector in the table plane.
 pub fn closing_direction(orientation: usize) -> (f32, f32) {
     let a = orientation as f32 * ORIENTATION_STEP_RAD;
-    (a.cos(), a.sin())
+    (libm::cosf(a), libm::sinf(a))
 }
 
 #[cfg(test)]

@@ -74,7 +74,7 @@ pub fn ellipse_points(cx: f32, cy: f32, z: f32, ax: f32, ay: f32, n: usize) -> V
     (0..n)
         .map(|i| {
             let a = TAU * i as f32 / n as f32;
-            [cx + ax * a.cos(), cy + ay * a.sin(), z]
+            [cx + ax * libm::cosf(a), cy + ay * libm::sinf(a), z]
         })
         .collect()
 }
@@ -88,7 +88,7 @@ pub fn ellipsoid_points(centre_m: [f32; 3], semi_m: [f32; 3], z_floor_m: f32, ri
     let mut points = vec![[cx, cy, cz + az], [cx, cy, (cz - az).max(z_floor_m)]];
     for r in 1..=rings {
         let polar = std::f32::consts::PI * r as f32 / (rings + 1) as f32;
-        let (s, c) = polar.sin_cos();
+        let (s, c) = libm::sincosf(polar);
         for p in ellipse_points(cx, cy, cz + az * c, ax * s, ay * s, per_ring) {
             points.push([p[0], p[1], p[2].max(z_floor_m)]);
         }
@@ -122,7 +122,7 @@ pub fn round_wall(
                 // and the wall is never thinner than `wall_m`.
                 for radius in [r, r - wall_m] {
                     for a in [a0, a1] {
-                        points.push([cx + radius * a.cos(), cy + radius * a.sin(), z]);
+                        points.push([cx + radius * libm::cosf(a), cy + radius * libm::sinf(a), z]);
                     }
                 }
             }

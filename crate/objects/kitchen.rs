@@ -13,13 +13,13 @@ use super::{Material, ObjectSpec, Part};
 fn dome_points((cx, cy): (f32, f32), z0_m: f32, base_m: f32, sphere_m: f32) -> Vec<[f32; 3]> {
     // The sphere's centre lies below the base plane.
     let below_m = (sphere_m * sphere_m - base_m * base_m).sqrt();
-    let base_elevation = (below_m / sphere_m).asin();
+    let base_elevation = libm::asinf(below_m / sphere_m);
     let rings = 6;
     let mut points = vec![[cx, cy, z0_m + sphere_m - below_m]];
     for i in 0..rings {
         let elevation = base_elevation + (std::f32::consts::FRAC_PI_2 - base_elevation) * i as f32 / rings as f32;
-        let r = sphere_m * elevation.cos();
-        let z = z0_m + sphere_m * elevation.sin() - below_m;
+        let r = sphere_m * libm::cosf(elevation);
+        let z = z0_m + sphere_m * libm::sinf(elevation) - below_m;
         points.extend(ellipse_points(cx, cy, z, r, r, 24));
     }
     points

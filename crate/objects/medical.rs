@@ -31,7 +31,7 @@ pub fn epipen() -> ObjectSpec {
     for x in [-0.06, 0.075] {
         for i in 0..12 {
             let a = std::f32::consts::TAU * (i as f32 + 0.5) / 12.0;
-            body.push([x, 0.0115 * a.cos(), 0.008 * a.sin()]);
+            body.push([x, 0.0115 * libm::cosf(a), 0.008 * libm::sinf(a)]);
         }
     }
     let floor = body.iter().map(|p| p[2]).fold(f32::INFINITY, f32::min);

@@ -3,6 +3,10 @@
 //! Each object is plain data: rigid [`Part`]s (boxes, cylinders, balls, capsules, cones, convex hulls) placed
 //! in the object's frame, with a mass, the friction of their material and whether the IR sensor sees them.
 //! [`catalog`] lists them in the paper's order; [`by_id`] finds one by its kebab-case id.
+//!
+//! Shapes are computed with `libm` trigonometry, not `std`'s: natively `std` calls the system libm, in wasm
+//! Rust's own, and the two differ in the last bit for some angles, which gave the salt shaker and the sippy
+//! cup slightly different hulls (and different pick records) in wasm.
 
 mod build;
 mod catalog;

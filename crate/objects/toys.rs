@@ -116,8 +116,8 @@ pub fn icosahedron() -> ObjectSpec {
     let n = (c[0] * c[0] + c[2] * c[2]).sqrt();
     let (nx, nz) = (c[0] / n, c[2] / n);
     // Rotate in the x-z plane by the angle that takes (nx, nz) to (0, -1).
-    let angle = -std::f32::consts::FRAC_PI_2 - nz.atan2(nx);
-    let (s, co) = angle.sin_cos();
+    let angle = -std::f32::consts::FRAC_PI_2 - libm::atan2f(nz, nx);
+    let (s, co) = libm::sincosf(angle);
     let scale = 0.04 / 2.0; // edge length 2 in these coordinates
     let turned: Vec<[f32; 3]> = v.iter().map(|[x, y, z]| [scale * (co * x - s * z), scale * y, scale * (s * x + co * z)]).collect();
     let floor = turned.iter().map(|p| p[2]).fold(f32::INFINITY, f32::min);

@@ -341,7 +341,8 @@ impl<'a> Pick<'a> {
         for f in g.fingers {
             // In the palm frame a finger may only move along x, at half its length above the tips.
             let local = palm.inverse_transform_point(self.scene.world.bodies[f].translation());
-            let drift = (local.y * local.y + (local.z - g.spec.finger_length_m / 2.0).powi(2)).sqrt();
+            let dz = local.z - g.spec.finger_length_m / 2.0;
+            let drift = (local.y * local.y + dz * dz).sqrt();
             self.max_finger_drift_m = self.max_finger_drift_m.max(if drift.is_finite() { drift } else { f32::INFINITY });
         }
         let Some(frames) = self.frames.as_mut() else { return };

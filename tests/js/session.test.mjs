@@ -48,3 +48,20 @@ test("a learning session's Table 1 row is the native CLI's for the same seed", {
     assert.deepEqual(wasm, row, row.id);
   }
 });
+
+test("round objects simulate as natively: the packing tape's picks and the gyro bowl's Table 1 row", { skip: skipWithoutCli }, () => {
+  // These two diverged from native (18/20 against 7/20 picks on the tape) while std's acos/cos, the system
+  // libm natively, gave their near-symmetric inertia a different principal frame (vendor/glamx/PATCHED.md).
+  // The package is built with wasm SIMD, the wasm-pack tests without: this checks the shipped build.
+  const native = cliJson(["pick", "--object", "packing-tape", "--arm", "1218", "--seed", "100", "--trials", "20", "--json"]);
+  const wasm = api.pickMany("packing-tape", 1218, 100, 20);
+  assert.equal(wasm.successes, native.successes);
+  assert.deepEqual(
+    wasm.trials.map((t) => [t.success, t.stage, t.reason ?? null]),
+    native.trials.map((t) => [t.success, t.stage, t.reason]),
+  );
+  const rows = cliJson(["table1", "--seed", "1", "--objects", "gyro-bowl,round-salt-shaker,sippy-cup", "--json"]);
+  for (const row of rows.objects) {
+    assert.deepEqual(api.evaluateObject({ object: row.id, algorithm: "pcb", params: api.paperParams(), seed: 1 }), row, row.id);
+  }
+});
