@@ -20,6 +20,7 @@ pub mod posterior;
 #[doc(hidden)]
 pub mod reference;
 pub mod replay;
+pub mod tally;
 pub mod thompson;
 pub mod uniform;
 
@@ -36,6 +37,7 @@ pub use pcb::Pcb;
 pub use policy::{policy_table, Decision, Policy, PolicyRequest, PolicyTable, Rule};
 pub use posterior::Posterior;
 pub use replay::{replay, ReplayRequest, ReplayResponse};
+pub use tally::Tally;
 pub use thompson::Thompson;
 pub use uniform::Uniform;
 
@@ -111,22 +113,53 @@ pub struct ArmState {
 /// Protocol: while `next_arm()` returns `Some(arm)`, pull `arm` and call `observe(arm, reward)`.
 /// `next_arm()` is `None` exactly when `decision()` is `Some`. Calling `next_arm` twice without observing
 /// returns the same arm.
+///
+/// An algorithm implements the rule (`next_arm`, `observe`, `recommendation`) and how it scores and judges
+/// an arm (`score`, `verdict`); the evidence lives in its [`Tally`].
 pub trait Bandit {
-    /// Number of arms N.
-    fn arm_count(&self) -> usize;
+    /// The evidence and run state.
+    fn tally(&self) -> &Tally;
     /// The arm to pull next, or `None` once the search has ended.
     fn next_arm(&mut self) -> Option<usize>;
     /// Records the reward of pulling `arm`, which must be the arm `next_arm` returned.
     fn observe(&mut self, arm: usize, success: bool) -> Result<(), BanditError>;
-    /// How the search ended, once it has.
-    fn decision(&self) -> Option<Outcome>;
-    /// Pulls made so far.
-    fn pulls(&self) -> u32;
-    /// State of one arm, `None` for an index out of range.
-    fn arm(&self, arm: usize) -> Option<ArmState>;
     /// The arm the return rule would pick now (the tried arm with the highest posterior mean), if any arm
     /// has been tried.
     fn recommendation(&self) -> Option<usize>;
+    /// The algorithm's own selection score of an arm in range; by default its posterior mean.
+    fn score(&self, arm: usize) -> f64 {
+        self.tally().posteriors()[arm].mean()
+    }
+    /// The algorithm's verdict on an arm in range so far; by default Continue (the budget-bound
+    /// baselines never judge an arm).
+    fn verdict(&self, _arm: usize) -> Decision {
+        Decision::Continue
+    }
+
+    /// Number of arms N.
+    fn arm_count(&self) -> usize {
+        self.tally().arm_count()
+    }
+    /// How the search ended, once it has.
+    fn decision(&self) -> Option<Outcome> {
+        self.tally().decision()
+    }
+    /// Pulls made so far.
+    fn pulls(&self) -> u32 {
+        self.tally().pulls()
+    }
+    /// State of one arm, `None` for an index out of range.
+    fn arm(&self, arm: usize) -> Option<ArmState> {
+        let t = self.tally();
+        let a = t.posteriors().get(arm)?;
+        Some(ArmState {
+            successes: a.successes,
+            failures: a.failures,
+            prior: t.prior()[arm],
+            score: self.score(arm),
+            decision: self.verdict(arm),
+        })
+    }
     /// State of every arm, in index order.
     fn arms(&self) -> Vec<ArmState> {
         (0..self.arm_count()).filter_map(|i| self.arm(i)).collect()

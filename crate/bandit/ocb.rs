@@ -1,9 +1,6 @@
 //! Ordered Confidence Bound (OCB): try the arms one at a time in prior order.
 
-use super::{
-    best_tried_arm, check_arm, validate_prior, ArmState, Bandit, BanditError, Decision, Outcome,
-    OutcomeKind, Params, Policy, Posterior,
-};
+use super::{check_arm, Bandit, BanditError, Decision, OutcomeKind, Params, Policy, Tally};
 
 /// OCB as a state machine (bandit.md, "Ordered Confidence Bound").
 ///
@@ -14,16 +11,12 @@ use super::{
 /// [`Ocb::tight`] uses the union-bound thresholds of [`Policy::tight`].
 #[derive(Clone, Debug)]
 pub struct Ocb {
-    params: Params,
     policy: Policy,
-    prior: Vec<f64>,
-    arms: Vec<Posterior>,
+    tally: Tally,
     /// Arm indices by decreasing prior.
     order: Vec<usize>,
     /// Position in `order` of the arm being tried.
     cursor: usize,
-    pulls: u32,
-    decision: Option<Outcome>,
 }
 
 impl Ocb {
@@ -38,20 +31,10 @@ impl Ocb {
     }
 
     fn with_policy(params: &Params, prior: &[f64], policy: Policy) -> Result<Ocb, BanditError> {
-        params.validate()?;
-        validate_prior(prior)?;
+        let tally = Tally::new(params, prior)?;
         let mut order: Vec<usize> = (0..prior.len()).collect();
         order.sort_by(|&a, &b| prior[b].total_cmp(&prior[a]).then(a.cmp(&b)));
-        Ok(Ocb {
-            params: *params,
-            policy,
-            prior: prior.to_vec(),
-            arms: vec![Posterior::default(); prior.len()],
-            order,
-            cursor: 0,
-            pulls: 0,
-            decision: None,
-        })
+        Ok(Ocb { policy, tally, order, cursor: 0 })
     }
 
     /// The thresholds in use (differ from `params` for the tight variant).
@@ -60,16 +43,13 @@ impl Ocb {
     }
 
     fn peek(&self) -> Option<usize> {
-        match self.decision {
-            Some(_) => None,
-            None => self.order.get(self.cursor).copied(),
-        }
+        self.tally.while_running(self.order.get(self.cursor).copied())
     }
 }
 
 impl Bandit for Ocb {
-    fn arm_count(&self) -> usize {
-        self.arms.len()
+    fn tally(&self) -> &Tally {
+        &self.tally
     }
 
     fn next_arm(&mut self) -> Option<usize> {
@@ -78,54 +58,30 @@ impl Bandit for Ocb {
 
     fn observe(&mut self, arm: usize, success: bool) -> Result<(), BanditError> {
         check_arm(arm, self.peek())?;
-        self.arms[arm].record(success);
-        self.pulls += 1;
-        let a = self.arms[arm];
+        let a = self.tally.record(arm, success);
         match self.policy.decide(a.successes, a.failures) {
             Decision::Accept => {
-                self.decision = Some(Outcome {
-                    kind: OutcomeKind::Accepted,
-                    arm,
-                });
+                self.tally.finish(OutcomeKind::Accepted, arm);
                 return Ok(());
             }
             Decision::Reject => self.cursor += 1,
             Decision::Continue => {}
         }
-        let kind = if self.cursor == self.order.len() {
-            OutcomeKind::Exhausted
-        } else if self.pulls >= self.params.max_tries {
-            OutcomeKind::Budget
-        } else {
-            return Ok(());
-        };
-        let best = self.recommendation().unwrap_or(arm);
-        self.decision = Some(Outcome { kind, arm: best });
+        if let Some(kind) = self.tally.ending(self.cursor == self.order.len()) {
+            let best = self.recommendation().unwrap_or(arm);
+            self.tally.finish(kind, best);
+        }
         Ok(())
-    }
-
-    fn decision(&self) -> Option<Outcome> {
-        self.decision
-    }
-
-    fn pulls(&self) -> u32 {
-        self.pulls
-    }
-
-    fn arm(&self, arm: usize) -> Option<ArmState> {
-        let a = self.arms.get(arm)?;
-        Some(ArmState {
-            successes: a.successes,
-            failures: a.failures,
-            prior: self.prior[arm],
-            score: a.mean(),
-            decision: self.policy.decide(a.successes, a.failures),
-        })
     }
 
     fn recommendation(&self) -> Option<usize> {
         // Tried arms are exactly order[..=cursor] (the current arm may still be untried).
         let end = (self.cursor + 1).min(self.order.len());
-        best_tried_arm(&self.arms, &self.prior, self.order[..end].iter().copied())
+        self.tally.best_of(self.order[..end].iter().copied())
+    }
+
+    fn verdict(&self, arm: usize) -> Decision {
+        let a = self.tally.posteriors()[arm];
+        self.policy.decide(a.successes, a.failures)
     }
 }

@@ -3,10 +3,7 @@
 use std::cmp::Ordering;
 use std::collections::BTreeSet;
 
-use super::{
-    best_tried_arm, check_arm, prefer, validate_prior, ArmState, Bandit, BanditError, Decision,
-    Outcome, OutcomeKind, Params, Policy, Posterior,
-};
+use super::{check_arm, prefer, Bandit, BanditError, Decision, OutcomeKind, Params, Policy, Posterior, Tally};
 
 /// PCB's score of an arm: untried `(pi + 1) / 3` (the prior counts as one pseudo-trial with pi successes
 /// and 1 - pi failures on top of the uniform Beta(1, 1)), tried `(S + 1) / (S + F + 2)` (the pseudo-trial
@@ -63,61 +60,31 @@ impl Eq for QueueKey {}
 pub struct Pcb {
     params: Params,
     policy: Policy,
-    prior: Vec<f64>,
-    arms: Vec<Posterior>,
+    tally: Tally,
     /// Arms whose policy is not Reject, best first.
     queue: BTreeSet<QueueKey>,
     /// Arms pulled at least once, in order of their first pull.
     tried: Vec<usize>,
     rejected: usize,
-    pulls: u32,
-    decision: Option<Outcome>,
 }
 
 impl Pcb {
     /// A fresh search. `prior[i]` in [0, 1] is the prior of arm i.
     pub fn new(params: &Params, prior: &[f64]) -> Result<Pcb, BanditError> {
         let policy = Policy::new(params)?;
-        validate_prior(prior)?;
-        let arms = vec![Posterior::default(); prior.len()];
-        let queue = prior
-            .iter()
-            .enumerate()
-            .map(|(arm, &p)| QueueKey {
-                score: pcb_score(&arms[arm], p),
-                pulls: 0,
-                prior: p,
-                arm,
-            })
-            .collect();
-        Ok(Pcb {
-            params: *params,
-            policy,
-            prior: prior.to_vec(),
-            arms,
-            queue,
-            tried: Vec::new(),
-            rejected: 0,
-            pulls: 0,
-            decision: None,
-        })
+        let tally = Tally::new(params, prior)?;
+        let mut pcb = Pcb { params: *params, policy, tally, queue: BTreeSet::new(), tried: Vec::new(), rejected: 0 };
+        pcb.queue = (0..prior.len()).map(|arm| pcb.key(arm)).collect();
+        Ok(pcb)
     }
 
     fn key(&self, arm: usize) -> QueueKey {
-        let a = &self.arms[arm];
-        QueueKey {
-            score: pcb_score(a, self.prior[arm]),
-            pulls: a.pulls(),
-            prior: self.prior[arm],
-            arm,
-        }
+        let prior = self.tally.prior()[arm];
+        QueueKey { score: self.score(arm), pulls: self.tally.posteriors()[arm].pulls(), prior, arm }
     }
 
     fn peek(&self) -> Option<usize> {
-        match self.decision {
-            Some(_) => None,
-            None => self.queue.first().map(|k| k.arm),
-        }
+        self.tally.while_running(self.queue.first().map(|k| k.arm))
     }
 
     /// The parameters the search runs with.
@@ -127,8 +94,8 @@ impl Pcb {
 }
 
 impl Bandit for Pcb {
-    fn arm_count(&self) -> usize {
-        self.arms.len()
+    fn tally(&self) -> &Tally {
+        &self.tally
     }
 
     fn next_arm(&mut self) -> Option<usize> {
@@ -138,18 +105,13 @@ impl Bandit for Pcb {
     fn observe(&mut self, arm: usize, success: bool) -> Result<(), BanditError> {
         check_arm(arm, self.peek())?;
         self.queue.remove(&self.key(arm));
-        if self.arms[arm].pulls() == 0 {
+        if self.tally.posteriors()[arm].pulls() == 0 {
             self.tried.push(arm);
         }
-        self.arms[arm].record(success);
-        self.pulls += 1;
-        let a = self.arms[arm];
+        let a = self.tally.record(arm, success);
         match self.policy.decide(a.successes, a.failures) {
             Decision::Accept => {
-                self.decision = Some(Outcome {
-                    kind: OutcomeKind::Accepted,
-                    arm,
-                });
+                self.tally.finish(OutcomeKind::Accepted, arm);
                 return Ok(());
             }
             Decision::Reject => self.rejected += 1,
@@ -157,39 +119,24 @@ impl Bandit for Pcb {
                 self.queue.insert(self.key(arm));
             }
         }
-        let kind = if self.rejected == self.arms.len() {
-            OutcomeKind::Exhausted
-        } else if self.pulls >= self.params.max_tries {
-            OutcomeKind::Budget
-        } else {
-            return Ok(());
-        };
-        // At least the arm just pulled is tried.
-        let best = self.recommendation().unwrap_or(arm);
-        self.decision = Some(Outcome { kind, arm: best });
+        if let Some(kind) = self.tally.ending(self.rejected == self.tally.arm_count()) {
+            // At least the arm just pulled is tried.
+            let best = self.recommendation().unwrap_or(arm);
+            self.tally.finish(kind, best);
+        }
         Ok(())
     }
 
-    fn decision(&self) -> Option<Outcome> {
-        self.decision
-    }
-
-    fn pulls(&self) -> u32 {
-        self.pulls
-    }
-
-    fn arm(&self, arm: usize) -> Option<ArmState> {
-        let a = self.arms.get(arm)?;
-        Some(ArmState {
-            successes: a.successes,
-            failures: a.failures,
-            prior: self.prior[arm],
-            score: pcb_score(a, self.prior[arm]),
-            decision: self.policy.decide(a.successes, a.failures),
-        })
-    }
-
     fn recommendation(&self) -> Option<usize> {
-        best_tried_arm(&self.arms, &self.prior, self.tried.iter().copied())
+        self.tally.best_of(self.tried.iter().copied())
+    }
+
+    fn score(&self, arm: usize) -> f64 {
+        pcb_score(&self.tally.posteriors()[arm], self.tally.prior()[arm])
+    }
+
+    fn verdict(&self, arm: usize) -> Decision {
+        let a = self.tally.posteriors()[arm];
+        self.policy.decide(a.successes, a.failures)
     }
 }

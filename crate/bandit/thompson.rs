@@ -4,10 +4,7 @@ use rand::{Rng, SeedableRng};
 use rand_distr::Beta;
 use rand_pcg::Pcg64Mcg;
 
-use super::{
-    best_tried_arm, check_arm, validate_prior, ArmState, Bandit, BanditError, Decision, Outcome,
-    OutcomeKind, Params, Posterior,
-};
+use super::{check_arm, Bandit, BanditError, Params, Tally};
 
 /// Thompson sampling (bandit.md, "Baselines"): each pull samples `theta_i ~ Beta(S_i + 1, F_i + 1)` for
 /// every arm and pulls the argmax (ties to the lower index). It ignores the prior, never judges an arm,
@@ -16,34 +13,20 @@ use super::{
 /// b pulls of a long run is the final state of a run with budget b (the study relies on this).
 #[derive(Clone, Debug)]
 pub struct Thompson {
-    max_tries: u32,
-    prior: Vec<f64>,
-    arms: Vec<Posterior>,
+    tally: Tally,
     rng: Pcg64Mcg,
     /// The arm drawn for the coming pull, kept until it is observed.
     pending: Option<usize>,
-    pulls: u32,
-    decision: Option<Outcome>,
 }
 
 impl Thompson {
     pub fn new(params: &Params, prior: &[f64], seed: u64) -> Result<Thompson, BanditError> {
-        params.validate()?;
-        validate_prior(prior)?;
-        Ok(Thompson {
-            max_tries: params.max_tries,
-            prior: prior.to_vec(),
-            arms: vec![Posterior::default(); prior.len()],
-            rng: Pcg64Mcg::seed_from_u64(seed),
-            pending: None,
-            pulls: 0,
-            decision: None,
-        })
+        Ok(Thompson { tally: Tally::new(params, prior)?, rng: Pcg64Mcg::seed_from_u64(seed), pending: None })
     }
 
     fn draw(&mut self) -> usize {
         let mut best = (0, f64::NEG_INFINITY);
-        for (i, a) in self.arms.iter().enumerate() {
+        for (i, a) in self.tally.posteriors().iter().enumerate() {
             // Shapes are >= 1, so Beta::new cannot fail; the fallback only keeps this panic-free.
             let theta = match Beta::new(f64::from(a.successes) + 1.0, f64::from(a.failures) + 1.0) {
                 Ok(beta) => self.rng.sample(beta),
@@ -58,12 +41,12 @@ impl Thompson {
 }
 
 impl Bandit for Thompson {
-    fn arm_count(&self) -> usize {
-        self.arms.len()
+    fn tally(&self) -> &Tally {
+        &self.tally
     }
 
     fn next_arm(&mut self) -> Option<usize> {
-        if self.decision.is_some() {
+        if self.tally.decision().is_some() {
             return None;
         }
         if self.pending.is_none() {
@@ -73,47 +56,17 @@ impl Bandit for Thompson {
     }
 
     fn observe(&mut self, arm: usize, success: bool) -> Result<(), BanditError> {
-        check_arm(
-            arm,
-            if self.decision.is_some() {
-                None
-            } else {
-                self.pending
-            },
-        )?;
+        check_arm(arm, self.tally.while_running(self.pending))?;
         self.pending = None;
-        self.arms[arm].record(success);
-        self.pulls += 1;
-        if self.pulls >= self.max_tries {
+        self.tally.record(arm, success);
+        if let Some(kind) = self.tally.ending(false) {
             let best = self.recommendation().unwrap_or(arm);
-            self.decision = Some(Outcome {
-                kind: OutcomeKind::Budget,
-                arm: best,
-            });
+            self.tally.finish(kind, best);
         }
         Ok(())
     }
 
-    fn decision(&self) -> Option<Outcome> {
-        self.decision
-    }
-
-    fn pulls(&self) -> u32 {
-        self.pulls
-    }
-
-    fn arm(&self, arm: usize) -> Option<ArmState> {
-        let a = self.arms.get(arm)?;
-        Some(ArmState {
-            successes: a.successes,
-            failures: a.failures,
-            prior: self.prior[arm],
-            score: a.mean(),
-            decision: Decision::Continue,
-        })
-    }
-
     fn recommendation(&self) -> Option<usize> {
-        best_tried_arm(&self.arms, &self.prior, 0..self.arms.len())
+        self.tally.best_of(0..self.tally.arm_count())
     }
 }

@@ -1,46 +1,28 @@
 //! Uniform allocation: round robin over the arms for the whole budget.
 
-use super::{
-    best_tried_arm, check_arm, validate_prior, ArmState, Bandit, BanditError, Decision, Outcome,
-    OutcomeKind, Params, Posterior,
-};
+use super::{check_arm, Bandit, BanditError, Params, Tally};
 
 /// Round robin in index order (arm `t mod N` at pull t) for `max_tries` pulls; returns the tried arm with
 /// the highest posterior mean (PCB's return rule). The per-arm decision shown is always Continue: uniform
 /// allocation never judges an arm.
 #[derive(Clone, Debug)]
 pub struct Uniform {
-    max_tries: u32,
-    prior: Vec<f64>,
-    arms: Vec<Posterior>,
-    pulls: u32,
-    decision: Option<Outcome>,
+    tally: Tally,
 }
 
 impl Uniform {
     pub fn new(params: &Params, prior: &[f64]) -> Result<Uniform, BanditError> {
-        params.validate()?;
-        validate_prior(prior)?;
-        Ok(Uniform {
-            max_tries: params.max_tries,
-            prior: prior.to_vec(),
-            arms: vec![Posterior::default(); prior.len()],
-            pulls: 0,
-            decision: None,
-        })
+        Ok(Uniform { tally: Tally::new(params, prior)? })
     }
 
     fn peek(&self) -> Option<usize> {
-        match self.decision {
-            Some(_) => None,
-            None => Some(self.pulls as usize % self.arms.len()),
-        }
+        self.tally.while_running(Some(self.tally.pulls() as usize % self.tally.arm_count()))
     }
 }
 
 impl Bandit for Uniform {
-    fn arm_count(&self) -> usize {
-        self.arms.len()
+    fn tally(&self) -> &Tally {
+        &self.tally
     }
 
     fn next_arm(&mut self) -> Option<usize> {
@@ -49,40 +31,17 @@ impl Bandit for Uniform {
 
     fn observe(&mut self, arm: usize, success: bool) -> Result<(), BanditError> {
         check_arm(arm, self.peek())?;
-        self.arms[arm].record(success);
-        self.pulls += 1;
-        if self.pulls >= self.max_tries {
+        self.tally.record(arm, success);
+        if let Some(kind) = self.tally.ending(false) {
             let best = self.recommendation().unwrap_or(arm);
-            self.decision = Some(Outcome {
-                kind: OutcomeKind::Budget,
-                arm: best,
-            });
+            self.tally.finish(kind, best);
         }
         Ok(())
     }
 
-    fn decision(&self) -> Option<Outcome> {
-        self.decision
-    }
-
-    fn pulls(&self) -> u32 {
-        self.pulls
-    }
-
-    fn arm(&self, arm: usize) -> Option<ArmState> {
-        let a = self.arms.get(arm)?;
-        Some(ArmState {
-            successes: a.successes,
-            failures: a.failures,
-            prior: self.prior[arm],
-            score: a.mean(),
-            decision: Decision::Continue,
-        })
-    }
-
     fn recommendation(&self) -> Option<usize> {
         // Round robin has tried arms 0..min(pulls, N).
-        let tried = (self.pulls as usize).min(self.arms.len());
-        best_tried_arm(&self.arms, &self.prior, 0..tried)
+        let tried = (self.tally.pulls() as usize).min(self.tally.arm_count());
+        self.tally.best_of(0..tried)
     }
 }
