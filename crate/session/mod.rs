@@ -4,7 +4,7 @@
 
 use crate::bandit::{Algorithm, ArmState, Bandit, BanditError, Outcome, Params};
 use crate::evaluation::Count;
-use crate::grasp::{GraspCell, GraspError, ARM_COUNT};
+use crate::grasp::{GraspCell, GraspError};
 use crate::objects::{self, ObjectError, ObjectSpec};
 use crate::prior::{perceive, Perception, PerceptionError, PerceptionSettings};
 use crate::seed::derive_seed;
@@ -84,7 +84,6 @@ pub struct LearningSession {
     config: SessionConfig,
     object: ObjectSpec,
     perception: Perception,
-    prior: Vec<f64>,
     bandit: Box<dyn Bandit>,
     picks: Vec<PickEvent>,
 }
@@ -102,7 +101,7 @@ impl LearningSession {
         let perception = perceive(&object, &config.perception, derive_seed(config.seed, STREAM_SCAN, 0))?;
         let prior: Vec<f64> = perception.prior.as_arm_slice().iter().map(|&p| f64::from(p)).collect();
         let bandit = config.algorithm.start(&config.params, &prior, derive_seed(config.seed, STREAM_BANDIT, 0))?;
-        Ok(LearningSession { config, object, perception, prior, bandit, picks: Vec::new() })
+        Ok(LearningSession { config, object, perception, bandit, picks: Vec::new() })
     }
 
     pub fn config(&self) -> &SessionConfig {
@@ -120,7 +119,7 @@ impl LearningSession {
 
     /// The prior over the 1764 arms, as given to the bandit.
     pub fn prior(&self) -> &[f64] {
-        &self.prior
+        self.bandit.tally().prior()
     }
 
     /// The arm the prior likes best (the grasp the robot would use without learning).
@@ -131,11 +130,6 @@ impl LearningSession {
     /// The bandit, for its per-arm state.
     pub fn bandit(&self) -> &dyn Bandit {
         self.bandit.as_ref()
-    }
-
-    /// State of every arm, indexed by arm id.
-    pub fn arm_states(&self) -> Vec<ArmState> {
-        (0..ARM_COUNT).filter_map(|arm| self.bandit.arm(arm)).collect()
     }
 
     /// The training picks made so far.
@@ -165,7 +159,7 @@ impl LearningSession {
         self.bandit.observe(arm, record.success)?;
         let arm_state = self.bandit.arm(arm).ok_or(GraspError::ArmOutOfRange(arm))?;
         let event =
-            PickEvent { index, arm, cell, prior: self.prior[arm], record, arm_state, decision: self.bandit.decision() };
+            PickEvent { index, arm, cell, prior: self.prior()[arm], record, arm_state, decision: self.bandit.decision() };
         self.picks.push(event.clone());
         Ok(Some(event))
     }

@@ -87,42 +87,32 @@ impl BanditSession {
     /// The full state of one arm.
     pub fn arm(&self, arm: f64) -> Result<Ts<ArmState>, JsError> {
         let index = errors::index("arm", arm, self.bandit.arm_count())?;
-        Ok(self.state(index).into_ts()?)
+        // In range: `errors::index` checked it against arm_count.
+        Ok(self.bandit.arm(index).expect("arm index below arm_count").into_ts()?)
     }
 
     /// Successes S of every arm.
     pub fn successes(&self) -> Vec<u32> {
-        self.states().map(|s| s.successes).collect()
+        self.bandit.tally().posteriors().iter().map(|p| p.successes).collect()
     }
 
     /// Failures F of every arm.
     pub fn failures(&self) -> Vec<u32> {
-        self.states().map(|s| s.failures).collect()
+        self.bandit.tally().posteriors().iter().map(|p| p.failures).collect()
     }
 
     /// The algorithm's selection score of every arm.
     pub fn scores(&self) -> Vec<f64> {
-        self.states().map(|s| s.score).collect()
+        (0..self.bandit.arm_count()).map(|arm| self.bandit.score(arm)).collect()
     }
 
     /// The prior of every arm, as given.
     pub fn prior(&self) -> Vec<f64> {
-        self.states().map(|s| s.prior).collect()
+        self.bandit.tally().prior().to_vec()
     }
 
     /// The policy's verdict on every arm: `"continue"`, `"accept"` or `"reject"`.
     pub fn decisions(&self) -> Result<Vec<Ts<Decision>>, JsError> {
-        self.states().map(|s| Ok(s.decision.into_ts()?)).collect()
-    }
-}
-
-impl BanditSession {
-    fn state(&self, arm: usize) -> ArmState {
-        // In range by construction: every caller indexes below arm_count.
-        self.bandit.arm(arm).expect("arm index below arm_count")
-    }
-
-    fn states(&self) -> impl Iterator<Item = ArmState> + '_ {
-        (0..self.bandit.arm_count()).map(|arm| self.state(arm))
+        (0..self.bandit.arm_count()).map(|arm| Ok(self.bandit.verdict(arm).into_ts()?)).collect()
     }
 }

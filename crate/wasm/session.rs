@@ -4,7 +4,7 @@
 
 use super::errors;
 use super::scan::Scan;
-use crate::bandit::{Decision, Outcome};
+use crate::bandit::{Decision, Outcome, Posterior};
 use crate::evaluation::{self, Count, ObjectResult};
 use crate::objects;
 use crate::session::{self, PickEvent, SessionConfig};
@@ -61,29 +61,30 @@ impl LearningSession {
 
     /// Successes S of every arm.
     pub fn successes(&self) -> Vec<u32> {
-        self.inner.arm_states().iter().map(|s| s.successes).collect()
+        self.inner.bandit().tally().posteriors().iter().map(|p| p.successes).collect()
     }
 
     /// Failures F of every arm.
     pub fn failures(&self) -> Vec<u32> {
-        self.inner.arm_states().iter().map(|s| s.failures).collect()
+        self.inner.bandit().tally().posteriors().iter().map(|p| p.failures).collect()
     }
 
     /// The bandit's selection score of every arm.
     pub fn scores(&self) -> Vec<f64> {
-        self.inner.arm_states().iter().map(|s| s.score).collect()
+        let bandit = self.inner.bandit();
+        (0..bandit.arm_count()).map(|arm| bandit.score(arm)).collect()
     }
 
     /// The posterior mean (S + 1) / (S + F + 2) of every arm.
     #[wasm_bindgen(js_name = posteriorMeans)]
     pub fn posterior_means(&self) -> Vec<f64> {
-        let mean = |s: u32, f: u32| f64::from(s + 1) / f64::from(s + f + 2);
-        self.inner.arm_states().iter().map(|a| mean(a.successes, a.failures)).collect()
+        self.inner.bandit().tally().posteriors().iter().map(Posterior::mean).collect()
     }
 
     /// The policy's verdict on every arm: `"continue"`, `"accept"` or `"reject"`.
     pub fn decisions(&self) -> Result<Vec<Ts<Decision>>, JsError> {
-        self.inner.arm_states().iter().map(|s| Ok(s.decision.into_ts()?)).collect()
+        let bandit = self.inner.bandit();
+        (0..bandit.arm_count()).map(|arm| Ok(bandit.verdict(arm).into_ts()?)).collect()
     }
 
     /// The scan the session learns from: readings, depth map, model and prior.
