@@ -6,6 +6,25 @@
 //! [`scene`] with an object of the [`objects`] catalog). [`grasp`] maps arm ids to gripper poses for all of
 //! them; [`session`] joins the stages into a learning session and [`evaluation`] runs the paper's Table 1.
 //! [`study`] is the paper's Section 4.1 simulation. [`wasm`] is the thin wasm-bindgen surface.
+//!
+//! A learning session on the ruler: scan, prior, then PCB picks in the simulation until it decides.
+//!
+//! ```
+//! use grasp_bandit::bandit::OutcomeKind;
+//! use grasp_bandit::session::{LearningSession, SessionConfig};
+//!
+//! let config = SessionConfig { object: "ruler".into(), seed: 1, ..SessionConfig::default() };
+//! let mut session = LearningSession::new(config)?;
+//! // PCB's first pick is the grasp the prior likes best.
+//! let first = session.step(false)?.expect("a fresh search has an arm to pull");
+//! assert_eq!(first.arm, session.prior_best_arm());
+//! let outcome = session.run_to_decision()?;
+//! assert!(session.training().picks <= 50, "the paper's budget");
+//! if outcome.kind == OutcomeKind::Accepted {
+//!     println!("learned grasp: arm {} after {} picks", outcome.arm, session.training().picks);
+//! }
+//! # Ok::<(), grasp_bandit::session::SessionError>(())
+//! ```
 
 pub mod bandit;
 pub mod depth;

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # The test command (`make test`, and what CI runs). Stages, in order:
-#   1. native   cargo test --features cli            (lib, binary, tests/*.rs, doc tests)
-#   2. node     wasm-pack test --node                (lib + every tests/*.rs except tests/browser*.rs)
+#   1. native   cargo test --features cli            (lib unit tests, tests/*.rs not gated to wasm, doc tests)
+#   2. node     wasm-pack test --node                (tests/*.rs not gated to native, except tests/browser*.rs)
 #   3. browser  wasm-pack test --headless --chrome   (tests/browser*.rs only, system chromedriver)
 #   4. js       node --test tests/js/ tests/e2e/     (npm package in Node, CLI parity, Playwright end-to-end)
-# A stage fails the run if its runner fails OR if it ran zero tests (a runner that skips everything exits 0).
+# A stage fails the run if its runner fails, if it ran zero tests (a runner that skips everything exits 0),
+# if any one test target in it ran zero tests, or if node --test skipped a test.
 # A summary line per stage, with its test count and duration, is printed at the end.
 # Usage: scripts/test.sh [stage ...]   (default: all four)
 source "$(dirname "$0")/lib.sh"
@@ -47,6 +48,15 @@ run_stage() {
     summary+=("FAIL  $name: exit code $rc, $n tests passed ($((t1 - t0)) s)")
     print_summary; die "stage $name failed"
   fi
+  # A runner that found nothing to run in one target: its file is gated wrong or has lost its tests.
+  if grep -qE '^test result: ok\. 0 passed|^no tests to run!' "$log"; then
+    summary+=("FAIL  $name: a test target ran zero tests ($((t1 - t0)) s)")
+    print_summary; die "stage $name: a target ran zero tests (see 'test result: ok. 0 passed' / 'no tests to run!' above)"
+  fi
+  if grep -qE '^# skipped [1-9]' "$log"; then
+    summary+=("FAIL  $name: tests were skipped ($((t1 - t0)) s)")
+    print_summary; die "stage $name skipped tests (see '# skipped' above)"
+  fi
   if [ "$n" -eq 0 ]; then
     summary+=("FAIL  $name: ran ZERO tests ($((t1 - t0)) s)")
     print_summary; die "stage $name ran no tests: is it picking up its files?"
@@ -60,21 +70,29 @@ print_summary() {
   local line; for line in "${summary[@]}"; do echo "$line"; done
 }
 
-# Test targets for the node run: every integration test file except the browser ones. (Files that cannot
-# run in wasm are gated `#![cfg(not(target_arch = "wasm32"))]` and compile to zero tests there.)
-node_targets=(--lib)
+# Test targets per stage, from each file's gate: `#![cfg(target_arch = "wasm32")]` files (the wasm API, the
+# browser smoke test) run only in wasm, `#![cfg(not(target_arch = "wasm32"))]` files (CLI, long physics runs)
+# only natively, the rest on both. tests/browser*.rs run in Chrome, the other wasm files under Node. The lib's
+# unit tests are plain #[test]s (native); the bin has none. So no runner is started on a target with no tests.
+wasm_only() { grep -q '^#!\[cfg(target_arch = "wasm32")\]' "$1"; }
+native_only() { grep -q '^#!\[cfg(not(target_arch = "wasm32"))\]' "$1"; }
+native_targets=(--lib)
+node_targets=()
 browser_targets=()
 for f in tests/*.rs; do
   [ -e "$f" ] || continue
   name="$(basename "$f" .rs)"
+  wasm_only "$f" || native_targets+=(--test "$name")
   case "$name" in
     browser*) browser_targets+=(--test "$name") ;;
-    *) node_targets+=(--test "$name") ;;
+    *) native_only "$f" || node_targets+=(--test "$name") ;;
   esac
 done
+# Doc tests cannot be selected together with other targets: a second cargo run.
+native_tests() { cargo test --features cli "${native_targets[@]}" && cargo test --features cli --doc; }
 
 if has_stage native; then
-  run_stage native count_rust cargo test --features cli
+  run_stage native count_rust native_tests
 fi
 
 if has_stage node; then
