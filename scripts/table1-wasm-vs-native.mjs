@@ -9,6 +9,10 @@ import { parseArgs } from "node:util";
 
 const root = fileURLToPath(new URL("..", import.meta.url));
 const { values } = parseArgs({ options: { seed: { type: "string", default: "1" }, objects: { type: "string" } } });
+if (!/^[0-9]+$/.test(values.seed) || !Number.isSafeInteger(Number(values.seed))) {
+  console.error(`--seed must be a whole number from 0 to 2^53 - 1, got ${JSON.stringify(values.seed)}`);
+  process.exit(2);
+}
 const cli = `${root}target/release/grasp-bandit`;
 for (const [path, how] of [[`${root}pkg/node.mjs`, "make pkg"], [cli, "cargo build --release --features cli"]]) {
   if (!existsSync(path)) {
@@ -19,7 +23,14 @@ for (const [path, how] of [[`${root}pkg/node.mjs`, "make pkg"], [cli, "cargo bui
 const api = await import(`${root}pkg/node.mjs`);
 const args = ["table1", "--seed", values.seed, "--json", ...(values.objects ? ["--objects", values.objects] : [])];
 const t0 = performance.now();
-const native = JSON.parse(execFileSync(cli, args, { maxBuffer: 1 << 28, stdio: ["ignore", "pipe", "ignore"] }));
+let native;
+try {
+  native = JSON.parse(execFileSync(cli, args, { maxBuffer: 1 << 28, stdio: ["ignore", "pipe", "pipe"] }));
+} catch (e) {
+  // The CLI's own one-line message (unknown object id, ...), without a Node stack trace.
+  console.error(String(e.stderr ?? e.message).trim());
+  process.exit(2);
+}
 const t1 = performance.now();
 const differing = [];
 for (const row of native.objects) {
