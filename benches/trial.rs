@@ -5,6 +5,7 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use grasp_bandit::grasp::GraspCell;
 use grasp_bandit::objects::by_id;
+use grasp_bandit::session::perceived_height_m;
 use grasp_bandit::trial::{pick, TrialSettings};
 use std::hint::black_box;
 use std::time::Instant;
@@ -20,18 +21,19 @@ fn trials(c: &mut Criterion) {
     for (id, ix, iy, o) in CASES {
         let object = by_id(id).unwrap();
         let grasp = GraspCell::new(ix, iy, o).unwrap();
+        let height_m = perceived_height_m(&object, 1, grasp).unwrap();
         let name = format!("{id}/{ix}-{iy}-{o}");
         let mut seed = 0u64;
         group.bench_function(&name, |b| {
             b.iter(|| {
                 seed += 1;
-                black_box(pick(&object, grasp, &settings, seed, false).unwrap())
+                black_box(pick(&object, grasp, height_m, &settings, seed, false).unwrap())
             })
         });
         // Simulated seconds per wall second over 20 fresh trials.
         let start = Instant::now();
         let simulated: f32 =
-            (0..20).map(|s| pick(&object, grasp, &settings, 10_000 + s, false).unwrap().simulated_s).sum();
+            (0..20).map(|s| pick(&object, grasp, height_m, &settings, 10_000 + s, false).unwrap().simulated_s).sum();
         let wall = start.elapsed().as_secs_f32();
         println!(
             "{name}: {:.2} simulated s per trial, {:.0} simulated s per wall s",

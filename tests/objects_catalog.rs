@@ -39,9 +39,6 @@ const PAPER_NAMES: [&str; 30] = [
     "Yellow Boat",
 ];
 
-/// Widest the Baxter electric gripper opens, metres (about 9 cm).
-const GRIPPER_OPENING_M: f32 = 0.09;
-
 #[wasm_bindgen_test(unsupported = test)]
 fn catalog_is_the_papers_thirty_in_order() {
     let names: Vec<String> = catalog().into_iter().map(|o| o.name).collect();
@@ -123,19 +120,30 @@ fn objects_fit_the_workspace_and_rest_on_the_table() {
     }
 }
 
+/// Which objects have no part narrower (in its bounding box) than the gripper's widest opening, 38.2 mm
+/// (slot 1, docs/physics.md): the brush (a 5 cm block on a 4.4 cm bristle bed), the blue salt shaker
+/// (4.4 cm, its cap 4 cm), the icosahedron (6 cm between faces), the toy egg (4.4 cm) and the yellow boat
+/// (6.5 cm hull, 4.5 cm cabin). The egg and the boat narrow towards their ends and bow, where a grip can
+/// still fit; the other three cannot be gripped at all with the real stroke (docs/physics.md).
 #[wasm_bindgen_test(unsupported = test)]
-fn every_object_has_a_part_the_gripper_can_span() {
-    for object in catalog() {
-        let narrowest_m = object
-            .parts
-            .iter()
-            .map(|p| {
-                let (lo, hi) = p.aabb_m();
-                (hi[0] - lo[0]).min(hi[1] - lo[1])
-            })
-            .fold(f32::INFINITY, f32::min);
-        assert!(narrowest_m < GRIPPER_OPENING_M, "{}: narrowest part {narrowest_m} m", object.id);
-    }
+fn the_objects_wider_than_the_gripper_everywhere_are_known() {
+    let opening_m = grasp_bandit::scene::GripperSpec::default().max_opening_m;
+    let too_wide: Vec<String> = catalog()
+        .into_iter()
+        .filter(|object| {
+            let narrowest_m = object
+                .parts
+                .iter()
+                .map(|p| {
+                    let (lo, hi) = p.aabb_m();
+                    (hi[0] - lo[0]).min(hi[1] - lo[1])
+                })
+                .fold(f32::INFINITY, f32::min);
+            narrowest_m >= opening_m
+        })
+        .map(|o| o.id)
+        .collect();
+    assert_eq!(too_wide, ["brush", "blue-salt-shaker", "icosahedron", "toy-egg", "yellow-boat"]);
 }
 
 #[wasm_bindgen_test(unsupported = test)]

@@ -4,7 +4,7 @@
 use grasp_bandit::objects::{by_id, PartShape};
 use wasm_bindgen_test::wasm_bindgen_test;
 
-const GRIPPER_OPENING_M: f32 = 0.09;
+use grasp_bandit::scene::GripperSpec;
 
 #[wasm_bindgen_test(unsupported = test)]
 fn ruler_lies_flat_along_x_inside_the_scan() {
@@ -21,14 +21,18 @@ fn ruler_lies_flat_along_x_inside_the_scan() {
 fn triangle_block_has_two_sloped_and_two_parallel_vertical_faces() {
     let block = by_id("triangle-block").unwrap();
     let PartShape::ConvexHull { points_m } = &block.parts[0].shape else { panic!("a prism hull") };
-    // The end faces: all points at y = +-2 cm, parallel, 4 cm apart (fingers closing along y hold).
-    assert!(points_m.iter().all(|p| (p[1].abs() - 0.02).abs() < 1e-6));
-    // The roof: from the base corners (x = +-3 cm, z = 0) to the ridge (x = 0, z = 3 cm): 45 degrees,
-    // whose tangent 1 is beyond wood-on-pad friction, so a squeeze along x pushes the block out.
+    // The end faces: all points at y = +-1-3/8 / 2 inch (the unit block's thickness), parallel, 34.9 mm
+    // apart: inside the gripper's widest opening, so fingers closing along y can hold them.
+    let half_thickness_m = 1.375 * 0.0254 / 2.0;
+    assert!(points_m.iter().all(|p| (p[1].abs() - half_thickness_m).abs() < 1e-6));
+    assert!(2.0 * half_thickness_m < GripperSpec::default().max_opening_m);
+    // The roof: from the base corners (z = 0) to the ridge: 45 degrees, whose tangent 1 is beyond the
+    // wood-on-pad friction, so a squeeze along x pushes the block out.
     let ridge = points_m.iter().map(|p| p[2]).fold(0.0, f32::max);
     let half_base = points_m.iter().map(|p| p[0].abs()).fold(0.0, f32::max);
     assert!((ridge / half_base - 1.0).abs() < 1e-6);
     assert!(ridge / half_base > block.parts[0].friction);
+    assert!(ridge / half_base > block.parts[0].material.rubber_pad_friction());
 }
 
 #[wasm_bindgen_test(unsupported = test)]
@@ -43,7 +47,8 @@ fn round_salt_shaker_dome_is_too_wide_and_its_handle_is_not() {
         })
         .collect();
     // Body and dome are wider than the gripper opens; the handle is a 1.2 cm tab.
-    assert!(widths[0] > GRIPPER_OPENING_M && widths[1] > GRIPPER_OPENING_M, "{widths:?}");
+    let opening_m = GripperSpec::default().max_opening_m;
+    assert!(widths[0] > opening_m && widths[1] > opening_m, "{widths:?}");
     assert!(widths[2] < 0.02, "{widths:?}");
 }
 

@@ -20,7 +20,7 @@ fn settle(object: &ObjectSpec) -> (f32, f32) {
     world.integration_parameters.contact_softness = stiff;
     world.integration_parameters.static_contact_softness = stiff;
     world.integration_parameters.contact_recycling = false;
-    world.integration_parameters.friction_model = FrictionModel::Coulomb;
+    world.integration_parameters.friction_model = FrictionModel::Simplified;
     let table = ColliderBuilder::cuboid(0.5, 0.5, 0.025).translation(Vector::new(0.0, 0.0, -0.025)).friction(0.5);
     world.insert_collider(table, None);
     // Released 0.5 mm above the table so it starts out of contact, as when placed by hand.
@@ -70,6 +70,9 @@ fn a_tilted_stick_on_its_edge_is_reported_unstable() {
         rotation_rad: [30f32.to_radians(), 0.0, 0.0],
         mass_kg: 0.05,
         friction: 0.5,
+        material: Material::Wood,
+        compliance_m_per_n: 0.0,
+        max_give_m: 0.0,
         transparent: false,
     };
     stick.translation_m[2] = -stick.aabb_m().0[2];

@@ -1,53 +1,85 @@
 #![cfg(not(target_arch = "wasm32"))]
 //! The behaviours the paper reports (Section 4.2), as real simulated picks of the catalog's objects. Each
-//! grasp runs 20 trials with servo noise; the bounds leave room for the Bernoulli spread but fail if the
-//! behaviour does not emerge from the dynamics.
+//! grasp runs 20 trials with servo noise, at the height a session's scan (seed 1) gives the cell; the
+//! bounds leave room for the Bernoulli spread but fail if the behaviour does not come out of the dynamics.
+//!
+//! Two of the paper's behaviours do not come out with the gripper of Rethink's documents (rubber soft
+//! tips, 30 % of 30 N, Baxter's shake at the SDK's speed ratio; docs/physics.md): the ruler gripped 4-6 cm
+//! from its centre and the garlic press are held through the shake. They do come out of the model before
+//! issue 11 (a hard round finger, a 15.8 m/s^2 shake from no source), which the tests keep as the
+//! contrast: what makes them twist or shake out is the hard line contact and the violent shake.
 
 use grasp_bandit::grasp::GraspCell;
 use grasp_bandit::objects::by_id;
+use grasp_bandit::scene::PadKind;
+use grasp_bandit::session::perceived_model;
 use grasp_bandit::trial::{pick, FailureReason, TrialRecord, TrialSettings};
 
 const TRIALS: u64 = 20;
 
-fn run(object: &str, ix: usize, iy: usize, o: usize) -> Vec<TrialRecord> {
+/// 20 picks at a cell with `settings`, at the grasp height the scan of a session with seed 1 gives it.
+fn run_with(object: &str, ix: usize, iy: usize, o: usize, settings: &TrialSettings) -> Vec<TrialRecord> {
     let spec = by_id(object).unwrap();
     let grasp = GraspCell::new(ix, iy, o).unwrap();
-    let settings = TrialSettings::default();
-    (0..TRIALS).map(|seed| pick(&spec, grasp, &settings, 1000 + seed, false).unwrap()).collect()
+    let height_m = perceived_model(&spec, 1).unwrap().height_m(ix, iy);
+    (0..TRIALS).map(|seed| pick(&spec, grasp, height_m, settings, 1000 + seed, false).unwrap()).collect()
+}
+
+fn run(object: &str, ix: usize, iy: usize, o: usize) -> Vec<TrialRecord> {
+    run_with(object, ix, iy, o, &TrialSettings::default())
+}
+
+/// The model before issue 11: hard round fingers and the 0.25 s half-strokes of the old shake.
+fn old_model() -> TrialSettings {
+    TrialSettings { pad: PadKind::HardRound, shake_half_stroke_s: 0.25, ..TrialSettings::default() }
 }
 
 fn successes(records: &[TrialRecord]) -> usize {
     records.iter().filter(|r| r.success).count()
 }
 
-/// The ruler lies along x: fingers closing across it (orientation 2) at its centre hold it; 4-6 cm towards
-/// an end it twists out about the closing axis.
+fn dropped_in_shake(records: &[TrialRecord]) -> usize {
+    records.iter().filter(|r| r.reason == Some(FailureReason::DroppedInShake)).count()
+}
+
+/// The ruler lies along x, fingers close across it (orientation 2). With the rubber tips the torsional
+/// friction of a 16 mm pad on its 4 mm edge (0.7 x 9 N x several mm, twice) is far above the 20 g ruler's
+/// 0.01 N m at 5 cm: held everywhere. The old hard round finger meets the edge along a line, with almost
+/// no lever against twisting, and the old shake twists it out off centre.
 #[test]
-fn ruler_held_at_its_centre_twists_out_near_an_end() {
+fn ruler_twists_out_near_an_end_only_with_the_old_hard_round_fingers() {
     let centre = successes(&run("ruler", 10, 10, 2));
     let off_4cm = successes(&run("ruler", 14, 10, 2));
     let off_6cm = successes(&run("ruler", 4, 10, 2));
-    println!("ruler: centre {centre}/20, 4 cm off {off_4cm}/20, 6 cm off {off_6cm}/20");
-    assert!(centre >= 10, "centre grip held only {centre}/20");
-    assert!(off_4cm * 3 <= centre && off_6cm * 3 <= centre, "end grips held {off_4cm}, {off_6cm} vs centre {centre}");
+    let old = old_model();
+    let old_centre = successes(&run_with("ruler", 10, 10, 2, &old));
+    let old_off = successes(&run_with("ruler", 14, 10, 2, &old)) + successes(&run_with("ruler", 4, 10, 2, &old));
+    println!(
+        "ruler: rubber tips centre {centre}/20, 4 cm off {off_4cm}/20, 6 cm off {off_6cm}/20; \
+         old model centre {old_centre}/20, 4 and 6 cm off {old_off}/40"
+    );
+    assert!(centre >= 15 && off_4cm >= 15 && off_6cm >= 15, "rubber tips: {centre}, {off_4cm}, {off_6cm}");
+    assert!(old_centre >= 15, "old model, centre: {old_centre}/20");
+    assert!(old_off * 3 <= old_centre * 2, "old model, off centre: {old_off}/40 against {old_centre}/20");
 }
 
-/// The 300 g metal press is lifted where it is gripped across its handles or chamber, but the shake
-/// throws it out; the same grip and settings hold the 25 g triangle block through the shake.
+/// The 300 g metal press gripped across its handles or chamber: the Baxter shake (3.4 m/s^2) leaves it
+/// in the rubber tips; the old shake (15.8 m/s^2) throws it out of the old hard round fingers.
 #[test]
-fn garlic_press_is_shaken_out_of_grasps_that_hold_a_light_object() {
+fn garlic_press_is_shaken_out_only_by_the_old_shake_and_fingers() {
     let mut held = 0;
-    let mut dropped_in_shake = 0;
+    let (mut old_held, mut old_dropped) = (0, 0);
     for ix in [7, 10, 12] {
-        let records = run("garlic-press", ix, 10, 2);
-        held += successes(&records);
-        dropped_in_shake += records.iter().filter(|r| r.reason == Some(FailureReason::DroppedInShake)).count();
+        held += successes(&run("garlic-press", ix, 10, 2));
+        let old = run_with("garlic-press", ix, 10, 2, &old_model());
+        old_held += successes(&old);
+        old_dropped += dropped_in_shake(&old);
     }
-    let light = successes(&run("triangle-block", 10, 10, 2));
-    println!("garlic press: {held}/60 held, {dropped_in_shake}/60 dropped in the shake; triangle block {light}/20");
-    assert!(held <= 12, "the press held {held}/60");
-    assert!(dropped_in_shake >= 30, "only {dropped_in_shake}/60 were shaken out (the rest never lifted)");
-    assert!(light >= 16, "the light block held only {light}/20");
+    println!(
+        "garlic press: rubber tips {held}/60 held; old model {old_held}/60 held, {old_dropped}/60 dropped in the shake"
+    );
+    assert!(held >= 40, "rubber tips held the press only {held}/60");
+    assert!(old_held <= 12 && old_dropped >= 30, "old model: {old_held}/60 held, {old_dropped}/60 shaken out");
 }
 
 /// The round salt shaker's dome cannot be held; its flat handle at +x can.
@@ -60,14 +92,16 @@ fn round_salt_shaker_dome_fails_where_its_handle_works() {
     assert!(handle >= 12, "the handle held only {handle}/20");
 }
 
-/// The triangle block's prism axis runs along y: fingers closing along y meet its parallel end faces and
-/// hold; closing along x or diagonally they slide on the 45-degree roof faces and pinch it out.
+/// The triangle block's prism axis runs along y: fingers closing along y meet its parallel end faces
+/// (34.9 mm apart, 3.3 mm inside the 38.2 mm opening: the servo error often lands a pad on the block,
+/// as with the paper's objects that "barely fit") and hold; closing along x or diagonally they slide on
+/// the 45-degree roof faces and pinch it out.
 #[test]
 fn triangle_block_holds_only_on_faces_parallel_to_the_fingers() {
     let parallel = successes(&run("triangle-block", 10, 10, 2));
     let sloped = successes(&run("triangle-block", 10, 10, 0));
     let diagonal = successes(&run("triangle-block", 10, 10, 1));
     println!("triangle block: parallel faces {parallel}/20, sloped {sloped}/20, diagonal {diagonal}/20");
-    assert!(parallel >= 16, "parallel faces held only {parallel}/20");
-    assert!(sloped <= 3 && diagonal <= 3, "sloped faces held {sloped}/20, diagonal {diagonal}/20");
+    assert!(parallel >= 4, "parallel faces held only {parallel}/20");
+    assert!(sloped <= 1 && diagonal <= 1, "sloped faces held {sloped}/20, diagonal {diagonal}/20");
 }

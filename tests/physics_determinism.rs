@@ -11,6 +11,7 @@
 use grasp_bandit::grasp::GraspCell;
 use grasp_bandit::objects::{by_id, catalog};
 use grasp_bandit::scene::{GripperSpec, PalmPose, Scene, SceneSettings};
+use grasp_bandit::session::perceived_height_m;
 use grasp_bandit::trial::{pick, TrialSettings};
 use wasm_bindgen_test::wasm_bindgen_test;
 
@@ -19,7 +20,7 @@ fn bits(v: &[f32]) -> String {
 }
 
 /// One line per object: its id, the body's mass properties as f32 bits, and the record of a pick at the
-/// centre cell, closing along y, seed 1.
+/// centre cell, closing along y, seed 1, at the height the scan of a session with seed 1 gives the cell.
 fn catalog_lines() -> Vec<String> {
     let settings = TrialSettings::default();
     let grasp = GraspCell::new(10, 10, 2).unwrap();
@@ -31,7 +32,8 @@ fn catalog_lines() -> Vec<String> {
             let m = scene.world.bodies[scene.object].mass_properties().local_mprops;
             let (c, i, q) = (m.local_com, m.inv_principal_inertia, m.principal_inertia_local_frame);
             let mass = bits(&[m.inv_mass, c.x, c.y, c.z, i.x, i.y, i.z, q.x, q.y, q.z, q.w]);
-            let record = pick(&by_id(&object.id).unwrap(), grasp, &settings, 1, false).unwrap();
+            let height_m = perceived_height_m(object, 1, grasp).unwrap();
+            let record = pick(&by_id(&object.id).unwrap(), grasp, height_m, &settings, 1, false).unwrap();
             format!("{} mass {} pick {}", object.id, mass, serde_json::to_string(&record).unwrap())
         })
         .collect()

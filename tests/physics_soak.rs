@@ -5,6 +5,7 @@
 
 use grasp_bandit::grasp::GraspCell;
 use grasp_bandit::objects::catalog;
+use grasp_bandit::session::perceived_model;
 use grasp_bandit::trial::{derive_seed, pick, TrialSettings};
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64Mcg;
@@ -16,6 +17,8 @@ fn a_thousand_random_picks_stay_physical() {
     let objects = catalog();
     assert_eq!(objects.len(), 30);
     let settings = TrialSettings::default();
+    // Grasp heights from one scan of each object, as a session with seed 99 would see it.
+    let models: Vec<_> = objects.iter().map(|o| perceived_model(o, 99).unwrap()).collect();
     let jobs: Vec<(usize, GraspCell, u64)> = (0..objects.len())
         .flat_map(|o| {
             let mut rng = Pcg64Mcg::seed_from_u64(derive_seed(99, o as u64, 0));
@@ -34,7 +37,7 @@ fn a_thousand_random_picks_stay_physical() {
         let mut successes = 0;
         for (o, g, seed) in part {
             let object = &objects[*o];
-            let r = pick(object, *g, &settings, *seed, true).unwrap();
+            let r = pick(object, *g, models[*o].height_m(g.ix, g.iy), &settings, *seed, true).unwrap();
             let what = format!("{} arm {} seed {seed}", object.id, g.arm());
             let frames = r.poses.as_ref().unwrap();
             for f in frames {

@@ -3,14 +3,18 @@
 
 use grasp_bandit::grasp::{GraspCell, GraspError};
 use grasp_bandit::objects::{by_id, ObjectError};
+use grasp_bandit::session::perceived_height_m;
 use grasp_bandit::trial::{pick, pick_many, FailureReason, Stage, TrialError, TrialRecord, TrialSettings};
 use wasm_bindgen_test::wasm_bindgen_test;
 
-/// The golden set: (object, ix, iy, orientation, seed), successes and each kind of failure.
+/// The golden set: (object, ix, iy, orientation, seed), each at the height the scan of a session with the
+/// same seed gives the cell: successes (ruler, garlic press, salt shaker handle), a slip on lift
+/// (triangle block's slopes), misses (the triangle block's parallel faces with a pad landing on it, the
+/// mug on empty table) and a drop in the shake (packing tape).
 ///
-/// The round salt shaker held by its handle (15, 10, 2), seed 4, pivots in the grip and is dropped from
-/// 7 cm at the release, a chaotic motion that shows any difference at all. It once diverged in wasm (a
-/// grip gap differing in the 7th digit): the catalog built its dome with std's `sin`/`cos`, which round
+/// The round salt shaker held by its handle (15, 10, 2), seed 4, turns in the grip and needs putting
+/// back after the release, a motion that shows any difference at all. It once diverged in wasm (a grip
+/// gap differing in the 7th digit): the catalog built its dome with std's `sin`/`cos`, which round
 /// differently natively (system libm) and in wasm. The catalog uses `libm` now, and the case is back.
 const GOLDEN_CASES: [(&str, usize, usize, usize, u64); 7] = [
     ("ruler", 10, 10, 2, 1),
@@ -27,7 +31,8 @@ fn golden_records() -> Vec<TrialRecord> {
     GOLDEN_CASES
         .iter()
         .map(|(id, ix, iy, o, seed)| {
-            pick(&by_id(id).unwrap(), GraspCell::new(*ix, *iy, *o).unwrap(), &settings, *seed, false).unwrap()
+            let (object, grasp) = (by_id(id).unwrap(), GraspCell::new(*ix, *iy, *o).unwrap());
+            pick(&object, grasp, perceived_height_m(&object, *seed, grasp).unwrap(), &settings, *seed, false).unwrap()
         })
         .collect()
 }
@@ -56,17 +61,18 @@ fn a_trial_depends_only_on_its_inputs() {
     let ruler = by_id("ruler").unwrap();
     let g = GraspCell::new(10, 10, 2).unwrap();
     let s = TrialSettings::default();
-    let a = pick(&ruler, g, &s, 7, true).unwrap();
-    let b = pick(&ruler, g, &s, 7, true).unwrap();
+    let h = perceived_height_m(&ruler, 7, g).unwrap();
+    let a = pick(&ruler, g, h, &s, 7, true).unwrap();
+    let b = pick(&ruler, g, h, &s, 7, true).unwrap();
     assert_eq!(a, b);
-    let c = pick(&ruler, g, &s, 8, false).unwrap();
+    let c = pick(&ruler, g, h, &s, 8, false).unwrap();
     assert_ne!((a.executed_x_m, a.executed_y_m), (c.executed_x_m, c.executed_y_m), "the seed draws the servo error");
 }
 
 #[wasm_bindgen_test(unsupported = test)]
 fn empty_table_is_a_miss() {
     let mug = by_id("mug").unwrap();
-    let r = pick(&mug, GraspCell::new(1, 19, 0).unwrap(), &TrialSettings::default(), 0, false).unwrap();
+    let r = pick(&mug, GraspCell::new(1, 19, 0).unwrap(), 0.0, &TrialSettings::default(), 0, false).unwrap();
     assert!(!r.success);
     assert_eq!((r.stage, r.reason), (Stage::Close, Some(FailureReason::Missed)));
     assert!(r.grip_gap_m < 0.002);
@@ -75,13 +81,14 @@ fn empty_table_is_a_miss() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn a_success_records_poses_and_leaves_the_object_in_place() {
-    let block = by_id("triangle-block").unwrap();
+    let press = by_id("garlic-press").unwrap();
     let s = TrialSettings::default();
-    let r = pick(&block, GraspCell::new(10, 10, 2).unwrap(), &s, 11, true).unwrap();
+    let g = GraspCell::new(10, 10, 2).unwrap();
+    let r = pick(&press, g, perceived_height_m(&press, 11, g).unwrap(), &s, 11, true).unwrap();
     assert!(r.success, "{r:?}");
     assert_eq!((r.stage, r.reason), (Stage::Done, None));
-    // The 4 cm prism ends between the pads.
-    assert!((r.grip_gap_m - 0.04).abs() < 0.002, "gap {}", r.grip_gap_m);
+    // The 2.4 cm handle bar ends between the pads.
+    assert!((r.grip_gap_m - 0.024).abs() < 0.002, "gap {}", r.grip_gap_m);
     let frames = r.poses.as_ref().unwrap();
     let expected = (r.simulated_s * s.pose_sample_hz) as usize;
     assert!(
@@ -100,7 +107,7 @@ fn a_success_records_poses_and_leaves_the_object_in_place() {
 fn bad_settings_and_grasps_are_typed_errors() {
     let ruler = by_id("ruler").unwrap();
     let g = GraspCell::new(10, 10, 2).unwrap();
-    let bad = |s: TrialSettings| match pick(&ruler, g, &s, 0, false) {
+    let bad = |s: TrialSettings| match pick(&ruler, g, 0.005, &s, 0, false) {
         Err(TrialError::Setting(e)) => e.name,
         other => panic!("expected a setting error, got {other:?}"),
     };
@@ -111,14 +118,18 @@ fn bad_settings_and_grasps_are_typed_errors() {
     assert_eq!(bad(TrialSettings { solver_iterations: 0, ..Default::default() }), "solver_iterations");
     let out_of_grid = GraspCell { ix: 21, iy: 0, orientation: 0 };
     assert_eq!(
-        pick(&ruler, out_of_grid, &TrialSettings::default(), 0, false),
+        pick(&ruler, out_of_grid, 0.005, &TrialSettings::default(), 0, false),
         Err(TrialError::Grasp(GraspError::CellOutOfRange { ix: 21, iy: 0 }))
     );
+    assert!(matches!(
+        pick(&ruler, g, f32::NAN, &TrialSettings::default(), 0, false),
+        Err(TrialError::Setting(e)) if e.name == "model_height_m"
+    ));
     assert!(matches!(GraspCell::from_arm(1764), Err(GraspError::ArmOutOfRange(1764))));
     assert!(matches!(by_id("no-such-thing"), Err(ObjectError::UnknownId { .. })));
     let mut broken = ruler.clone();
     broken.parts[0].mass_kg = 0.0;
-    assert!(matches!(pick(&broken, g, &TrialSettings::default(), 0, false), Err(TrialError::Object(_))));
+    assert!(matches!(pick(&broken, g, 0.005, &TrialSettings::default(), 0, false), Err(TrialError::Object(_))));
 }
 
 #[wasm_bindgen_test(unsupported = test)]
@@ -126,10 +137,10 @@ fn pick_many_uses_consecutive_seeds() {
     let block = by_id("triangle-block").unwrap();
     let g = GraspCell::new(10, 10, 0).unwrap();
     let s = TrialSettings::default();
-    let report = pick_many(&block, g, &s, 40, 3).unwrap();
+    let report = pick_many(&block, g, 0.03, &s, 40, 3).unwrap();
     assert_eq!(report.trials.len(), 3);
     assert_eq!(report.successes, report.trials.iter().filter(|t| t.success).count());
-    let third = pick(&block, g, &s, 42, false).unwrap();
+    let third = pick(&block, g, 0.03, &s, 42, false).unwrap();
     assert_eq!(
         (report.trials[2].success, report.trials[2].stage, report.trials[2].reason),
         (third.success, third.stage, third.reason)

@@ -3,7 +3,7 @@
 use grasp_bandit::bandit::{Algorithm, Decision, OutcomeKind};
 use grasp_bandit::evaluation::{evaluate_object, Block, Count, CHECK_PICKS};
 use grasp_bandit::objects;
-use grasp_bandit::session::{LearningSession, SessionConfig, SessionError};
+use grasp_bandit::session::{CheckRound, LearningSession, SessionConfig, SessionError};
 use wasm_bindgen_test::wasm_bindgen_test;
 
 fn config(object: &str, seed: u64) -> SessionConfig {
@@ -65,7 +65,7 @@ fn bad_configurations_are_errors_not_panics() {
     bad.trial.servo_noise_m = f32::NAN;
     assert!(matches!(LearningSession::new(bad), Err(SessionError::Trial(_))));
     let session = LearningSession::new(config("ruler", 0)).unwrap();
-    assert!(matches!(session.check_arm(1764, 1), Err(SessionError::Grasp(_))));
+    assert!(matches!(session.check_arm(1764, 1, CheckRound::Prior), Err(SessionError::Grasp(_))));
 }
 
 #[test]
@@ -81,4 +81,18 @@ fn the_protocol_counts_ten_checks_and_keeps_a_grasp_accepted_at_once() {
         assert_eq!(r.decision.arm, r.prior_arm);
     }
     assert_eq!(r.paper.unwrap().prior, Count { successes: 10, picks: 10 }, "the paper's Whiteout row");
+}
+
+#[test]
+fn the_marginal_round_draws_its_own_seeds_even_at_the_priors_arm() {
+    // Issue 11: when training explored and still ended on the prior's arm (outside the top block), the
+    // Marginal picks must be a new round, not the Prior picks again.
+    for arm in [0, 878, 1763] {
+        for pick in 0..CHECK_PICKS {
+            assert_ne!(CheckRound::Prior.seed(1, arm, pick), CheckRound::Marginal.seed(1, arm, pick));
+        }
+    }
+    let prior: Vec<u64> = (0..CHECK_PICKS).map(|i| CheckRound::Prior.seed(1, 878, i)).collect();
+    let marginal: Vec<u64> = (0..CHECK_PICKS).map(|i| CheckRound::Marginal.seed(1, 878, i)).collect();
+    assert!(prior.iter().all(|s| !marginal.contains(s)));
 }

@@ -40,8 +40,8 @@ fn bad_session_input_throws_and_the_module_still_works() {
     assert!(message(wasm::evaluate_object(ts(config("teapot", 1))).err().unwrap()).contains("unknown object id"));
 
     let mut session = LearningSession::new(ts(config("whiteout", 4))).unwrap();
-    assert!(message(session.check_arm(1764.0, 1.0).err().unwrap()).contains("arm"));
-    assert!(message(session.check_arm(3.0, -1.0).err().unwrap()).contains("picks"));
+    assert!(message(session.check_arm(1764.0, 1.0, None).err().unwrap()).contains("arm"));
+    assert!(message(session.check_arm(3.0, -1.0, None).err().unwrap()).contains("picks"));
     // After all those errors the module still runs real picks.
     let event: PickEvent = session.step(true).unwrap().expect("a first pick").to_rust().unwrap();
     assert_eq!(event.arm, session.prior_best_arm());

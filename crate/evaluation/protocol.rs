@@ -8,7 +8,7 @@
 use super::paper::{paper_row, Count, PaperRow};
 use crate::bandit::{Outcome, OutcomeKind};
 use crate::objects::ObjectSpec;
-use crate::session::{check_arm, LearningSession, SessionConfig, SessionError};
+use crate::session::{CheckRound, LearningSession, SessionConfig, SessionError};
 use serde::{Deserialize, Serialize};
 
 /// Picks at a fixed grasp for the Prior and Marginal columns (the paper's 10).
@@ -86,14 +86,16 @@ pub fn evaluate_object(object: &ObjectSpec, config: &SessionConfig) -> Result<Ob
     let config = SessionConfig { object: object.id.clone(), ..config.clone() };
     let mut session = LearningSession::with_object(config.clone(), object.clone())?;
     let prior_arm = session.prior_best_arm();
-    let prior = check_arm(object, &config, prior_arm, CHECK_PICKS)?;
+    let prior = session.check_arm(prior_arm, CHECK_PICKS, CheckRound::Prior)?;
     let decision = session.run_to_decision()?;
     let training = session.training();
     let kept_first_grasp = decision.kind == OutcomeKind::Accepted
         && decision.arm == prior_arm
         && training == Count { successes: 3, picks: 3 };
-    // The top block keeps its grasp: the paper reports its one round of 10 picks as both columns.
-    let marginal = if kept_first_grasp { prior } else { check_arm(object, &config, decision.arm, CHECK_PICKS)? };
+    // The top block keeps its grasp: the paper reports its one round of 10 picks as both columns. Any
+    // other object gets a new round at the learned arm, even when training ended on the prior's arm.
+    let marginal =
+        if kept_first_grasp { prior } else { session.check_arm(decision.arm, CHECK_PICKS, CheckRound::Marginal)? };
     Ok(ObjectResult {
         id: object.id.clone(),
         name: object.name.clone(),

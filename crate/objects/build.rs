@@ -7,7 +7,17 @@ use super::{Material, Part, PartShape};
 
 /// A part with the material's friction, opaque to the IR sensor.
 pub fn part(shape: PartShape, centre_m: [f32; 3], rotation_rad: [f32; 3], material: Material, mass_kg: f32) -> Part {
-    Part { shape, translation_m: centre_m, rotation_rad, mass_kg, friction: material.friction(), transparent: false }
+    Part {
+        shape,
+        translation_m: centre_m,
+        rotation_rad,
+        mass_kg,
+        friction: material.friction(),
+        material,
+        compliance_m_per_n: 0.0,
+        max_give_m: 0.0,
+        transparent: false,
+    }
 }
 
 /// The same part, invisible to the IR sensor (clear or very dark surface).

@@ -99,8 +99,14 @@ pub fn red_bucket() -> ObjectSpec {
 }
 
 /// A child's sneaker (EU size ~28, 18 cm long) standing on its sole with the toe towards +x: a rubber
-/// sole and a fabric upper, 6.5 cm across at the ball, lower at the toe, with the opening at the heel.
-/// Children's sneakers weigh ~150-220 g: 60 g sole, 120 g upper.
+/// sole, a fabric upper 6.5 cm across at the ball, high (7 cm) at the heel and low (3.5 cm) at the toe,
+/// open at the collar over the rear half and closed over the toes. Children's sneakers weigh ~150-220 g:
+/// 60 g sole, 120 g upper.
+///
+/// The upper is a wall of convex slabs around the foot's cavity (one per edge of the sole's outline), 6 mm
+/// thick (fabric, lining and padding: an assumption), with a roof over the toe box from mid-foot forward:
+/// the collar's rim is a wall a finger can reach over, as on the real shoe, where the model before issue
+/// 11 had one solid hull.
 pub fn shoe() -> ObjectSpec {
     // The sole's outline: heel at -x, wider ball of the foot towards the toe at +x.
     let outline = [
@@ -117,21 +123,47 @@ pub fn shoe() -> ObjectSpec {
         (-0.06, 0.028),
         (-0.083, 0.022),
     ];
-    let sole = hull(outline.iter().flat_map(|&(x, y)| [[x, y, 0.0], [x, y, 0.015]]).collect(), Material::Rubber, 0.060);
-    // The upper: high (7 cm) at the heel collar, sloping to 3.5 cm at the toe.
-    let mut upper = Vec::new();
-    for (x, half_width, top) in
-        [(-0.085, 0.022, 0.065), (-0.06, 0.029, 0.07), (0.0, 0.031, 0.06), (0.04, 0.031, 0.05), (0.08, 0.022, 0.035)]
-    {
-        for y in [-half_width, half_width] {
-            upper.extend([[x, y, 0.015], [x, y, top]]);
+    const SOLE_M: f32 = 0.015;
+    const WALL_M: f32 = 0.006;
+    // Where the roof over the toes begins: the collar opening is behind it.
+    const TOE_BOX_X_M: f32 = 0.0;
+    let sole =
+        hull(outline.iter().flat_map(|&(x, y)| [[x, y, 0.0], [x, y, SOLE_M]]).collect(), Material::Rubber, 0.060);
+    // Height of the upper's top edge along the shoe: 6.5 cm at the heel, 7 at the collar's back, sloping
+    // to 3.5 cm at the toe.
+    let profile = [(-0.09, 0.065), (-0.06, 0.07), (0.0, 0.06), (0.04, 0.05), (0.09, 0.035)];
+    let top = |x: f32| {
+        let i = profile.windows(2).position(|w| x <= w[1].0).unwrap_or(profile.len() - 2);
+        let ((x0, z0), (x1, z1)) = (profile[i], profile[i + 1]);
+        z0 + (z1 - z0) * ((x - x0) / (x1 - x0)).clamp(0.0, 1.0)
+    };
+    // The wall's inner edge: the outline moved WALL_M towards the shoe's centre.
+    let inner = |(x, y): (f32, f32)| {
+        let r = (x * x + y * y).sqrt();
+        (x - WALL_M * x / r, y - WALL_M * y / r)
+    };
+    let wall_mass_kg = 0.090 / outline.len() as f32;
+    let mut parts = vec![sole];
+    for i in 0..outline.len() {
+        let (a, b) = (outline[i], outline[(i + 1) % outline.len()]);
+        let mut points = Vec::with_capacity(8);
+        for p in [a, b, inner(a), inner(b)] {
+            points.extend([[p.0, p.1, SOLE_M], [p.0, p.1, top(p.0)]]);
         }
+        parts.push(hull(points, Material::Fabric, wall_mass_kg));
     }
+    // The roof over the toe box: a 4 mm shell along the top edge from TOE_BOX_X_M to the toe.
+    let roof: Vec<[f32; 3]> = outline
+        .iter()
+        .filter(|(x, _)| *x >= TOE_BOX_X_M)
+        .flat_map(|&(x, y)| [[x, y, top(x)], [x, y, top(x) - 0.004]])
+        .collect();
+    parts.push(hull(roof, Material::Fabric, 0.030));
     spec(
         "Shoe",
         Material::Fabric,
-        "child's sneaker, 18 cm long along x (toe at +x), 6.5 cm wide, 7 cm tall at the heel",
-        vec![sole, hull(upper, Material::Fabric, 0.120)],
+        "child's sneaker, 18 cm long along x (toe at +x), 6.5 cm wide, 7 cm tall at the heel, open collar over the rear half",
+        parts,
     )
 }
 

@@ -5,12 +5,13 @@ use serde::{Deserialize, Serialize};
 /// The surface material of a part. It fixes the part's Coulomb friction coefficient against the gripper's
 /// finger pads ([`Material::friction`]); the pads' own coefficient is the gripper's business and rapier
 /// combines the two (by default their average).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize, tsify::Tsify)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize, tsify::Tsify)]
 #[serde(rename_all = "snake_case")]
 pub enum Material {
     /// Varnished or bare hardwood (toy blocks, rulers, spoons).
     Wood,
     /// Hard moulded plastic (ABS, polypropylene, polystyrene).
+    #[default]
     Plastic,
     /// Soft rubber or PVC (bulbs, soles, figurines).
     Rubber,
@@ -46,6 +47,20 @@ impl Material {
             Material::Cardboard => 0.5,
             Material::Fabric => 0.55,
         }
+    }
+
+    /// Coulomb friction coefficient of the material against the gripper's rubber soft tip
+    /// (`basic_soft_tip`).
+    ///
+    /// Source: the Engineering ToolBox table "Friction and Friction Coefficients" gives rubber on dry
+    /// concrete 0.6-0.85 (as quoted by hypertextbook.com, "Coefficient of friction, rubber on concrete",
+    /// 2006), and physics texts rubber on concrete 1.0 static, 0.8 kinetic (Serway and Beichner, Table
+    /// 5.2). No table of rubber against each of the catalog's materials was found, so every material gets
+    /// the middle of that range, 0.7: dry rubber's friction on hard surfaces comes mostly from the
+    /// rubber's adhesion and hysteresis, so it varies less with the counter-surface than hard-on-hard
+    /// friction does. An assumption beyond the sourced range (docs/physics.md).
+    pub fn rubber_pad_friction(self) -> f32 {
+        0.7
     }
 
     /// The material's name in the JSON and the CLI table.

@@ -7,15 +7,24 @@ use super::{Material, ObjectSpec};
 
 /// A bulb syringe (a large baster-type syringe) lying along x: a 5.5 cm rubber bulb at -x, flattened
 /// where it rests, and a clear 2 cm tube tapering to a clear tip towards +x. The bulb is seen; the tube
-/// and tip are not. (The real bulb deforms when squeezed; rigid here.) 40 g bulb, 20 g tube.
+/// and tip are not. 40 g bulb, 20 g tube.
+///
+/// The bulb is a thin rubber wall around air, made to be squeezed flat by a hand: under the pads it
+/// gives and flattens against them (the paper's improvement on this object came from "a grasp which
+/// consistently deformed the bulb into a grippable shape"). Its give is an assumption, no figure being
+/// published for such bulbs: 1 mm per newton of squeeze (a hand's 10-20 N collapses it), at most 1 cm
+/// a side before the wall meets the other side.
 pub fn big_syringe() -> ObjectSpec {
     let bulb = ellipsoid_points([-0.062, 0.0, 0.022], [0.03, 0.027, 0.024], 0.0, 6, 14);
+    let mut bulb = hull(bulb, Material::Rubber, 0.040);
+    bulb.compliance_m_per_n = 0.001;
+    bulb.max_give_m = 0.01;
     spec(
         "Big Syringe",
         Material::Rubber,
         "bulb syringe lying along x, 19 cm: rubber bulb at -x, clear tube and tip towards +x",
         vec![
-            hull(bulb, Material::Rubber, 0.040),
+            bulb,
             transparent(cylinder([0.0, 0.0, 0.011], Axis::X, 0.011, 0.07, Material::Plastic, 0.014)),
             transparent(cone([0.06, 0.0, 0.011], Axis::X, 0.011, 0.05, Material::Plastic, 0.006)),
         ],

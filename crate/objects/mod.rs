@@ -125,6 +125,14 @@ impl ObjectSpec {
             if !(part.friction.is_finite() && part.friction >= 0.0) {
                 return invalid(format!("part {i} has friction {}", part.friction));
             }
+            if !(part.compliance_m_per_n.is_finite() && part.compliance_m_per_n >= 0.0)
+                || !(part.max_give_m.is_finite() && part.max_give_m >= 0.0)
+            {
+                return invalid(format!(
+                    "part {i} has compliance {} m/N up to {} m",
+                    part.compliance_m_per_n, part.max_give_m
+                ));
+            }
             if let Err(reason) = part.check_shape() {
                 return invalid(format!("part {i}: {reason}"));
             }

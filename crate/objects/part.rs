@@ -1,5 +1,6 @@
 //! One rigid part of an object: a rapier shape in the object's frame, with its mass and how an IR sensor sees it.
 
+use super::Material;
 use rapier3d::prelude::*;
 use serde::{Deserialize, Serialize};
 
@@ -44,8 +45,20 @@ pub struct Part {
     pub rotation_rad: [f32; 3],
     /// Mass of this part, kilograms (> 0).
     pub mass_kg: f32,
-    /// Coulomb friction coefficient of the part's surface.
+    /// Coulomb friction coefficient of the part's surface against a hard pad (its material's
+    /// [`Material::friction`]).
     pub friction: f32,
+    /// What the part's surface is made of: sets its friction against the rubber pads
+    /// ([`Material::rubber_pad_friction`]).
+    #[serde(default)]
+    pub material: Material,
+    /// How far a thin-walled compliant part (a squeeze bulb) gives under a pad's squeeze, metres per
+    /// newton; 0 for a rigid part. See [`crate::scene::contact`].
+    #[serde(default)]
+    pub compliance_m_per_n: f32,
+    /// The most a compliant part gives, metres (its wall collapsing onto what is inside).
+    #[serde(default)]
+    pub max_give_m: f32,
     /// Transparent or very dark surfaces return no IR reading: the sensor ray passes through them.
     pub transparent: bool,
 }

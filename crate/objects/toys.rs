@@ -4,25 +4,33 @@ use super::build::*;
 use super::catalog::spec;
 use super::{Material, ObjectSpec};
 
-/// A wooden unit-block triangle (half of a square block cut along its diagonal) lying on its long
-/// rectangular face: a prism along y whose cross-section in x-z is a right isosceles triangle, 6 cm at the
-/// base and 3 cm tall.
+/// A wooden unit-block triangle (half of a square half-unit block cut along its diagonal) lying on its long
+/// rectangular face: a prism along y whose cross-section in x-z is a right isosceles triangle.
+///
+/// Size from the unit block standard (unit 1-3/8 x 2-3/4 x 5-1/2 inches; "the standard 1 3/8 x 2 3/4 x
+/// 5 1/2 unit block", blockplay.blogspot.com, 2005): the half unit is 2-3/4 x 2-3/4 x 1-3/8 inches, so the
+/// triangle has 69.85 mm legs and is 34.9 mm thick; lying on its hypotenuse face it is 98.8 mm long and
+/// 49.4 mm tall. (The model before issue 11 was a smaller 6 x 4 x 3 cm guess.)
 ///
 /// Its two roof faces slope at 45 degrees: fingers closing along x meet them where the slope's tangent
-/// (1) exceeds any plausible wood-on-pad friction coefficient, so the squeeze pushes the block up and out
-/// (the paper's "pinched the block out of its grippers"). Fingers closing along y meet the two vertical
-/// triangular end faces, 4 cm apart and parallel to the fingers: the flush grasp the robot learned.
-/// Volume 0.5 x 6 x 3 x 4 = 36 cm^3 of maple (~0.7 g/cm^3) = 25 g.
+/// (1) exceeds the wood-on-pad friction, so the squeeze pushes the block up and out (the paper's "pinched
+/// the block out of its grippers"). Fingers closing along y meet the two vertical triangular end faces,
+/// 34.9 mm apart and parallel to the fingers: the flush grasp the robot learned, 3.3 mm inside the
+/// gripper's 38.2 mm. Volume 0.5 x 6.985^2 x 3.4925 = 85 cm^3 of maple (~0.7 g/cm^3) = 60 g.
 pub fn triangle_block() -> ObjectSpec {
+    const INCH_M: f32 = 0.0254;
+    let leg_m = 2.75 * INCH_M;
+    let half_thickness_m = 1.375 * INCH_M / 2.0;
+    let half_base_m = leg_m * std::f32::consts::FRAC_1_SQRT_2;
     let mut points = Vec::new();
-    for y in [-0.02, 0.02] {
-        points.extend([[-0.03, y, 0.0], [0.03, y, 0.0], [0.0, y, 0.03]]);
+    for y in [-half_thickness_m, half_thickness_m] {
+        points.extend([[-half_base_m, y, 0.0], [half_base_m, y, 0.0], [0.0, y, half_base_m]]);
     }
     spec(
         "Triangle Block",
         Material::Wood,
-        "wooden triangular prism lying on its 6 x 4 cm face, 3 cm tall, 45-degree roof faces, prism axis along y",
-        vec![hull(points, Material::Wood, 0.025)],
+        "wooden unit-block triangle lying on its 9.9 x 3.5 cm face, 4.9 cm tall, 45-degree roof faces, prism axis along y",
+        vec![hull(points, Material::Wood, 0.060)],
     )
 }
 

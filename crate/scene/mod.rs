@@ -5,15 +5,20 @@
 //! every trial with the object in its reference pose, so a trial depends only on its inputs (this is the
 //! paper's "reset the object after a trial that moved it").
 
+pub mod contact;
 pub mod gripper;
 pub mod table;
 pub mod world;
 
-pub use gripper::{FingerCommand, Gripper, GripperSpec, PalmPose};
+pub use contact::{PadContacts, PartSurface};
+pub use gripper::{FingerCommand, Gripper, GripperSpec, PadKind, PalmPose};
 pub use world::SceneSettings;
 
 use crate::objects::ObjectSpec;
 use rapier3d::prelude::*;
+
+/// Height above the table the object is released from when a scene is built, metres.
+pub const RELEASE_HEIGHT_M: f32 = 0.0005;
 
 /// The simulated world of one trial.
 pub struct Scene {
@@ -23,6 +28,10 @@ pub struct Scene {
     pub object: RigidBodyHandle,
     pub object_colliders: Vec<ColliderHandle>,
     pub gripper: Gripper,
+    /// The pads' contact modifications (rubber friction, compliant parts).
+    pub contacts: PadContacts,
+    /// What the finger drive was last told to do (it is re-applied every step).
+    pub finger_command: Option<FingerCommand>,
     /// Simulated time since the scene was built, seconds.
     pub time_s: f32,
 }
@@ -35,20 +44,74 @@ impl Scene {
         let table = table::insert_table(&mut world);
         // No CCD on the object: its speed stays below a few m/s (a 5 mm slab moves 2 mm per step at 240 Hz
         // and 0.5 m/s), and the speculative contact margin already covers that.
-        let body = RigidBodyBuilder::dynamic().build();
+        // Released 0.5 mm above the table, as placed by hand: started exactly touching, the flat bottoms
+        // of round parts (cylinders) meet the table at zero distance, where the contact normal is not
+        // defined, and a resting bowl was kicked over in its first steps (measured, also before issue 11).
+        let body = RigidBodyBuilder::dynamic().translation(Vector::new(0.0, 0.0, RELEASE_HEIGHT_M)).build();
         let object_handle = world.bodies.insert(body);
+        // Each collider's user data is its part's index: the pad contacts look the part's surface up by it.
         let object_colliders = object
             .parts
             .iter()
-            .map(|part| world.colliders.insert_with_parent(part.collider(), object_handle, &mut world.bodies))
+            .enumerate()
+            .map(|(i, part)| {
+                world.colliders.insert_with_parent(
+                    part.collider().user_data(i as u128),
+                    object_handle,
+                    &mut world.bodies,
+                )
+            })
             .collect();
-        let gripper = Gripper::insert(&mut world, gripper, palm);
-        Self { world, table, object: object_handle, object_colliders, gripper, time_s: 0.0 }
+        let gripper = Gripper::insert(&mut world, gripper, palm, ActiveHooks::MODIFY_SOLVER_CONTACTS);
+        let contacts = PadContacts {
+            pads: match gripper.spec.pad {
+                PadKind::Rubber => gripper.finger_colliders.to_vec(),
+                PadKind::HardRound => Vec::new(),
+            },
+            parts: object
+                .parts
+                .iter()
+                .map(|p| PartSurface {
+                    material: p.material,
+                    compliance_m_per_n: p.compliance_m_per_n,
+                    max_give_m: p.max_give_m,
+                })
+                .collect(),
+            grip_force_n: 0.0,
+            squeezing: false,
+        };
+        Self {
+            world,
+            table,
+            object: object_handle,
+            object_colliders,
+            gripper,
+            contacts,
+            finger_command: None,
+            time_s: 0.0,
+        }
+    }
+
+    /// Drives the finger motors, and tells the pad contacts the force. A compliant part stays flattened
+    /// for the contacts after the fingers open: it springs back as the pads leave it, rather than the pads
+    /// finding themselves inside it.
+    pub fn command(&mut self, command: FingerCommand) {
+        match command {
+            FingerCommand::Close { force_n } => {
+                self.contacts.grip_force_n = force_n;
+                self.contacts.squeezing = true;
+            }
+            FingerCommand::Open { force_n } => self.contacts.grip_force_n = force_n,
+        }
+        self.finger_command = Some(command);
     }
 
     /// Advances the world by one timestep.
     pub fn step(&mut self) {
-        self.world.step();
+        if let Some(command) = self.finger_command {
+            self.gripper.command(&mut self.world, command);
+        }
+        self.world.step_with_events(&self.contacts, &());
         self.time_s += self.world.integration_parameters.dt;
     }
 
@@ -104,7 +167,8 @@ impl Scene {
         let dt = self.world.integration_parameters.dt;
         let mut impulse_z = 0.0;
         let g = &self.gripper;
-        for finger in [g.finger_colliders[0], g.finger_colliders[1], g.palm_collider] {
+        let plates = g.plate_colliders.iter().flatten().copied();
+        for finger in [g.finger_colliders[0], g.finger_colliders[1], g.palm_collider].into_iter().chain(plates) {
             for pair in self.world.narrow_phase.contact_pairs_with(finger) {
                 impulse_z += pair.total_impulse().z.abs();
             }

@@ -14,7 +14,8 @@ pub struct SceneSettings {
     /// ruler edge cannot be skipped; 1/500 s doubled the cost for no change in outcomes.
     pub timestep_s: f32,
     /// Solver substeps per step (rapier 0.36 counts substeps here). 6 held every test object under
-    /// servo noise; 4 let contacts penetrate twice as deep (1.6 mm instead of 0.9 mm).
+    /// servo noise; 4 let contacts penetrate twice as deep (1.6 mm instead of 0.9 mm), and a pad landing
+    /// on a thin rim then launched the object (the soak test's clear pitcher).
     pub solver_iterations: usize,
     /// Natural frequency of contact constraints, Hz. The default 30 Hz (damping ratio 10) let 50 g fingers
     /// pushing with tens of newtons sink 8-30 mm into objects and close through a 4 mm ruler; 300 Hz with
@@ -42,14 +43,20 @@ pub fn physics_world(settings: &SceneSettings) -> PhysicsWorld {
     p.contact_softness = softness;
     // The table is as stiff as the fingers: one softness for all contacts.
     p.static_contact_softness = softness;
+    // Penetration is pushed out at most at 0.5 m/s (rapier's default, 3 m/s, is the speed thin-walled
+    // objects were launched at when a fingertip pressed into a 3 mm rim: the soak test's clear pitcher and
+    // packing tape flew off the table). The arm and fingers move at under 0.6 m/s.
+    p.normalized_max_corrective_velocity = 0.5;
     // Recycled contacts kept stale points (a ball "held" 11 mm away from the fingers): a grasp must see the
     // contacts of this step, so every pair is recomputed.
     p.contact_recycling = false;
-    // Coulomb friction: one friction cone per contact point, so torsional friction comes from where the
-    // points are on the pad (the physics of a twist-out) rather than from the Simplified model's single
-    // "twist" constraint per manifold. Simplified measured the same on the holding tests; Coulomb is the
-    // honest model for torsion.
-    p.friction_model = FrictionModel::Coulomb;
+    // Patch friction (rapier's `Simplified` model): per manifold, one friction constraint at the centre of
+    // its points and one "twist" constraint whose limit is the friction times the points' distances from
+    // that centre, i.e. the torsional friction of the contact patch. Measured: with Coulomb friction (one
+    // cone per point, solved point by point) torsion does not converge at 6 substeps of one iteration (the
+    // round salt shaker held by its flat handle twisted out in 6 of 6 picks, and held in 6 of 6 with twice
+    // the iterations); the twist constraint holds it at 6 and at 4 substeps.
+    p.friction_model = FrictionModel::Simplified;
     // CCD stays at rapier's default (one substep, fast bodies vs. fixed colliders only): fingers move at
     // 0.1 m/s and the object falls at most a few tenths of a metre, far below tunnelling speed at 240 Hz;
     // CCD on the fingers measured no difference.

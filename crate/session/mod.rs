@@ -3,6 +3,7 @@
 //! (`table1`), the wasm API and the demo.
 
 use crate::bandit::{Algorithm, ArmState, Bandit, BanditError, Outcome, Params};
+use crate::depth::HeightModel;
 use crate::evaluation::Count;
 use crate::grasp::{GraspCell, GraspError};
 use crate::objects::{self, ObjectError, ObjectSpec};
@@ -15,8 +16,31 @@ use serde::{Deserialize, Serialize};
 const STREAM_SCAN: u64 = 1;
 const STREAM_BANDIT: u64 = 2;
 const STREAM_TRAINING: u64 = 3;
-/// Check picks at a fixed arm (Prior and Marginal columns) use `STREAM_CHECK + arm`.
-const STREAM_CHECK: u64 = 1 << 20;
+/// Check picks at a fixed arm use `STREAM_CHECK_PRIOR + arm` for the Prior column and
+/// `STREAM_CHECK_MARGINAL + arm` for the Marginal one (arms are below 2^20), so that a Marginal round at
+/// the prior's arm is a new round of picks, not the Prior's again.
+const STREAM_CHECK_PRIOR: u64 = 1 << 20;
+const STREAM_CHECK_MARGINAL: u64 = 1 << 21;
+
+/// A round of check picks: the paper's Prior column (10 picks at the prior's best arm before training)
+/// or its Marginal column (10 picks at the learned arm after it). Each draws its own servo noise.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, tsify::Tsify)]
+#[serde(rename_all = "snake_case")]
+pub enum CheckRound {
+    Prior,
+    Marginal,
+}
+
+impl CheckRound {
+    /// The seed of check pick `pick` at `arm` in this round of a session with `session_seed`.
+    pub fn seed(self, session_seed: u64, arm: usize, pick: u32) -> u64 {
+        let stream = match self {
+            CheckRound::Prior => STREAM_CHECK_PRIOR,
+            CheckRound::Marginal => STREAM_CHECK_MARGINAL,
+        };
+        derive_seed(session_seed, stream + arm as u64, u64::from(pick))
+    }
+}
 
 /// What a session is asked to do. The defaults are the paper's: PCB with k = 0.7, accept 0.7, reject 0.95,
 /// epsilon 0.2 and at most 50 training picks.
@@ -155,7 +179,8 @@ impl LearningSession {
         let cell = GraspCell::from_arm(arm)?;
         let index = self.picks.len() as u32;
         let seed = derive_seed(self.config.seed, STREAM_TRAINING, u64::from(index));
-        let record = trial::pick(&self.object, cell, &self.config.trial, seed, record_poses)?;
+        let height_m = self.perception.model.height_m(cell.ix, cell.iy);
+        let record = trial::pick(&self.object, cell, height_m, &self.config.trial, seed, record_poses)?;
         self.bandit.observe(arm, record.success)?;
         let arm_state = self.bandit.arm(arm).ok_or(GraspError::ArmOutOfRange(arm))?;
         let event = PickEvent {
@@ -178,21 +203,42 @@ impl LearningSession {
         self.bandit.decision().ok_or(SessionError::Bandit(BanditError::Stalled))
     }
 
-    /// `picks` check picks at `arm` (the Prior and Marginal columns), each a fresh trial. The seeds depend
-    /// only on the session seed, the arm and the pick number, so the same arm checked twice gives the same
-    /// count.
-    pub fn check_arm(&self, arm: usize, picks: u32) -> Result<Count, SessionError> {
-        check_arm(&self.object, &self.config, arm, picks)
+    /// `picks` check picks at `arm` (the Prior or Marginal column), each a fresh trial at the height the
+    /// session's scan gives the arm's cell. The seeds depend only on the session seed, the round, the arm
+    /// and the pick number, so the same arm checked twice in one round gives the same count.
+    pub fn check_arm(&self, arm: usize, picks: u32, round: CheckRound) -> Result<Count, SessionError> {
+        check_arm(&self.object, &self.config, &self.perception.model, arm, picks, round)
     }
 }
 
-/// `picks` fresh trials of `object` at `arm` with seeds from (`config.seed`, arm, pick number).
-pub fn check_arm(object: &ObjectSpec, config: &SessionConfig, arm: usize, picks: u32) -> Result<Count, SessionError> {
+/// `picks` fresh trials of `object` at `arm`, at the height `model` gives its cell, with seeds from
+/// (`config.seed`, round, arm, pick number).
+pub fn check_arm(
+    object: &ObjectSpec,
+    config: &SessionConfig,
+    model: &HeightModel,
+    arm: usize,
+    picks: u32,
+    round: CheckRound,
+) -> Result<Count, SessionError> {
     let cell = GraspCell::from_arm(arm)?;
+    let height_m = model.height_m(cell.ix, cell.iy);
     let mut count = Count::default();
     for i in 0..picks {
-        let seed = derive_seed(config.seed, STREAM_CHECK + arm as u64, u64::from(i));
-        count.record(trial::pick(object, cell, &config.trial, seed, false)?.success);
+        let seed = round.seed(config.seed, arm, i);
+        count.record(trial::pick(object, cell, height_m, &config.trial, seed, false)?.success);
     }
     Ok(count)
+}
+
+/// The height model of the scan a session with `seed` makes of `object` (default perception settings):
+/// the grasp heights of `grasp-bandit pick` and `oracle` and the wasm `pickTrial`, so their picks go
+/// where a session's would.
+pub fn perceived_model(object: &ObjectSpec, seed: u64) -> Result<HeightModel, SessionError> {
+    Ok(perceive(object, &PerceptionSettings::default(), derive_seed(seed, STREAM_SCAN, 0))?.model)
+}
+
+/// [`perceived_model`]'s height at `cell`, metres.
+pub fn perceived_height_m(object: &ObjectSpec, seed: u64, cell: GraspCell) -> Result<f32, SessionError> {
+    Ok(perceived_model(object, seed)?.height_m(cell.ix, cell.iy))
 }

@@ -1,15 +1,20 @@
 //! One arm pull: a pick trial in the rapier [`scene`](crate::scene), following docs/pipeline.md.
 //!
 //! 1. Servo above the grasp with seeded pose noise (x, y and closing angle).
-//! 2. Descend (a guarded move that stops on fingertip contact), close the fingers with a force limit and
-//!    detect "gripping" from the finger gap (not fully closed).
-//! 3. Lift, then shake: 0.20 m up and down twice, fast. Still gripping and off the table -> held.
+//! 2. Descend to Ein's grasp height, 4 cm below the *perceived* 1 cm model's height at the target cell and
+//!    never below the table (the robot knows only its scan, not the object), a position-controlled move
+//!    that stops if the wrist is pushed back (it landed on the object); close the fingers with a force
+//!    limit and detect "gripping" from the finger gap (not fully closed).
+//! 3. Lift, then shake: 0.20 m up and down twice at the speed of Baxter's joint position controller.
+//!    Still gripping and off the table -> held.
 //! 4. Lower, open, move away: if the object still hangs on the gripper it is stuck (a failure).
 //!
 //! Success is decided only by what the simulated bodies do: the finger gap the motors reach against the
 //! object, and where the object is. Every trial builds a fresh scene with the object in its reference
-//! pose, so a [`TrialRecord`] depends only on (object, grasp, settings, seed).
+//! pose, so a [`TrialRecord`] depends only on (object, grasp, model height, settings, seed). Every figure
+//! is in docs/physics.md with its source.
 
+pub mod arm;
 pub mod oracle;
 pub mod record;
 pub mod settings;
@@ -20,7 +25,7 @@ pub use settings::{SettingError, TrialSettings};
 
 use crate::grasp::{GraspCell, GraspError};
 use crate::objects::{ObjectError, ObjectSpec};
-use crate::scene::{FingerCommand, GripperSpec, PalmPose, Scene};
+use crate::scene::{FingerCommand, PalmPose, Scene};
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64Mcg;
 use rapier3d::prelude::*;
@@ -38,15 +43,14 @@ pub enum TrialError {
     Object(#[from] ObjectError),
 }
 
-/// Finger gap below which the gripper counts as fully closed (nothing between the fingers), metres. The
-/// thinnest catalog parts are about 4 mm (the ruler), and the pads stop within a millimetre of a surface.
-pub const CLOSED_GAP_M: f32 = 0.002;
 /// The object counts as lifted when its lowest point is this high above the table, metres.
 pub const LIFTED_CLEARANCE_M: f32 = 0.01;
 /// Height of the fingertips above the object's top while servoing, metres.
 pub const HOVER_CLEARANCE_M: f32 = 0.03;
-/// Lowest the fingertips go above the table, metres: they must not scrape it.
-pub const MIN_FINGERTIP_HEIGHT_M: f32 = 0.003;
+/// Lowest the fingertips go above the table, metres. Ein clamps the pick to the fingertips flush with the
+/// table (`pickFlushFactor`); rigid tips on a rigid table would rub it while closing, so they stop 1 mm
+/// short (an assumption; the real arm's compliance lets the tips touch it).
+pub const MIN_FINGERTIP_HEIGHT_M: f32 = 0.001;
 /// Vertical contact force on the gripper that stops the guarded descent, newtons (the wrist's force
 /// sensing stops the arm when a finger or the palm lands on the object instead of beside it).
 pub const DESCENT_STOP_FORCE_N: f32 = 5.0;
@@ -57,31 +61,52 @@ pub const RESET_ROTATION_RAD: f32 = 0.35;
 
 /// How far the wrist backs off after the guarded descent stopped on contact, metres.
 const DESCENT_BACK_OFF_M: f32 = 0.003;
-/// Speed of the guarded descent, m/s.
+/// Speed of the guarded descent, m/s (an assumption, as before issue 11). Slower than the arm's pace below:
+/// the kinematic palm cannot give like Baxter's series-elastic arm when a fingertip lands on the object,
+/// and at 0.37 m/s the contact solver pushed the 2-3 mm a step sinks in out at up to 3 m/s (the soak
+/// test's packing tape flew off the table).
 const DESCENT_SPEED_M_S: f32 = 0.2;
-/// Time the fingers get to close or open, seconds (0.1 m/s per finger covers the 45 mm stroke in 0.45 s).
-const CLOSE_S: f32 = 0.5;
-const OPEN_S: f32 = 0.3;
-const LIFT_S: f32 = 0.5;
+/// Seconds per metre of the arm's other vertical moves (lift, lowering, retreat): the pace of Ein's
+/// shake, which is Baxter's joint position control at the SDK's speed ratio
+/// ([`settings::BAXTER_SHAKE_HALF_STROKE_S`] for [`settings::EIN_SHAKE_STROKE_M`]); the joints' travel
+/// grows with the distance, so the time does too. At least [`MIN_MOVE_S`].
+const ARM_S_PER_M: f32 = settings::BAXTER_SHAKE_HALF_STROKE_S / settings::EIN_SHAKE_STROKE_M;
+const MIN_MOVE_S: f32 = 0.05;
+
+/// The duration of an arm move over `distance_m`.
+fn arm_move_s(distance_m: f32) -> f32 {
+    (distance_m.abs() * ARM_S_PER_M).max(MIN_MOVE_S)
+}
+/// Time the fingers get to close or open, seconds: 0.1 m/s per finger covers its 19 mm of travel in
+/// 0.19 s, and the squeeze settles in the rest (assumptions, like the holds below).
+const CLOSE_S: f32 = 0.35;
+const OPEN_S: f32 = 0.25;
 const SETTLE_S: f32 = 0.05;
-const HOLD_AFTER_SHAKE_S: f32 = 0.2;
-const LOWER_S: f32 = 0.5;
-const RETREAT_S: f32 = 0.4;
+const HOLD_AFTER_SHAKE_S: f32 = 0.15;
 const RETREAT_CLEARANCE_M: f32 = 0.05;
 
-/// Runs one pick of `object` at `grasp`. `seed` draws the servo error; `record_poses` keeps the bodies'
-/// poses for animation.
+/// Runs one pick of `object` at `grasp`. `model_height_m` is the perceived 1 cm model's height at the
+/// grasp's cell ([`crate::depth::HeightModel::height_m`] of the robot's scan), which sets the grasp height;
+/// `seed` draws the servo error; `record_poses` keeps the bodies' poses for animation.
 pub fn pick(
     object: &ObjectSpec,
     grasp: GraspCell,
+    model_height_m: f32,
     settings: &TrialSettings,
     seed: u64,
     record_poses: bool,
 ) -> Result<TrialRecord, TrialError> {
     settings.validate()?;
     let grasp = GraspCell::new(grasp.ix, grasp.iy, grasp.orientation)?;
+    if !model_height_m.is_finite() {
+        return Err(TrialError::Setting(SettingError {
+            name: "model_height_m",
+            value: model_height_m as f64,
+            expected: "a finite height",
+        }));
+    }
     object.validate()?;
-    Ok(Pick::new(object, grasp, settings, seed, record_poses).run())
+    Ok(Pick::new(object, grasp, model_height_m, settings, seed, record_poses).run())
 }
 
 /// Per-trial seeds, e.g. from (arm, trial number): see [`crate::seed`].
@@ -107,30 +132,18 @@ pub struct PickReport {
 pub fn pick_many(
     object: &ObjectSpec,
     grasp: GraspCell,
+    model_height_m: f32,
     settings: &TrialSettings,
     seed: u64,
     trials: usize,
 ) -> Result<PickReport, TrialError> {
     let mut out = Vec::with_capacity(trials);
     for i in 0..trials as u64 {
-        let r = pick(object, grasp, settings, seed.wrapping_add(i), false)?;
+        let r = pick(object, grasp, model_height_m, settings, seed.wrapping_add(i), false)?;
         out.push(TrialSummary { success: r.success, stage: r.stage, reason: r.reason });
     }
     let successes = out.iter().filter(|t| t.success).count();
     Ok(PickReport { trials: out, successes })
-}
-
-/// One pick of a catalog object by id at an arm id: the entry point the wasm API (`pickTrial(objectId,
-/// arm, seed)`) and the benchmarks use. Unknown ids and arms out of range are typed errors.
-pub fn pick_arm(
-    object_id: &str,
-    arm: usize,
-    settings: &TrialSettings,
-    seed: u64,
-    record_poses: bool,
-) -> Result<TrialRecord, TrialError> {
-    let object = crate::objects::by_id(object_id)?;
-    pick(&object, GraspCell::from_arm(arm)?, settings, seed, record_poses)
 }
 
 /// Highest point of the object in its reference pose, metres.
@@ -141,6 +154,8 @@ fn reference_top_m(object: &ObjectSpec) -> f32 {
 /// The state of one running trial.
 struct Pick<'a> {
     settings: &'a TrialSettings,
+    /// The perceived model's height at the target cell, metres.
+    model_height_m: f32,
     scene: Scene,
     /// The palm pose commanded last.
     palm: PalmPose,
@@ -153,7 +168,14 @@ struct Pick<'a> {
 }
 
 impl<'a> Pick<'a> {
-    fn new(object: &ObjectSpec, grasp: GraspCell, settings: &'a TrialSettings, seed: u64, record: bool) -> Self {
+    fn new(
+        object: &ObjectSpec,
+        grasp: GraspCell,
+        model_height_m: f32,
+        settings: &'a TrialSettings,
+        seed: u64,
+        record: bool,
+    ) -> Self {
         let mut rng = Pcg64Mcg::seed_from_u64(seed);
         let mut noise = |half_range: f32| rng.random_range(-1.0f32..=1.0) * half_range;
         let target = grasp.gripper_pose();
@@ -165,10 +187,11 @@ impl<'a> Pick<'a> {
             z_m: reference_top_m(object) + HOVER_CLEARANCE_M,
             closing_rad: target.closing_rad + da,
         };
-        let scene = Scene::new(object, &settings.scene(), &GripperSpec::default(), palm);
+        let scene = Scene::new(object, &settings.scene(), &settings.gripper(), palm);
         let sample_every = ((1.0 / (settings.pose_sample_hz * settings.timestep_s)).round() as usize).max(1);
         let mut pick = Self {
             settings,
+            model_height_m,
             scene,
             palm,
             frames: record.then(Vec::new),
@@ -188,11 +211,11 @@ impl<'a> Pick<'a> {
         let grip_gap_m;
         let outcome = 'trial: {
             // 1. The servo has put the open gripper above the grasp; the object settles on the table.
-            self.scene.gripper.command(&mut self.scene.world, FingerCommand::Open { force_n });
+            self.scene.command(FingerCommand::Open { force_n });
             self.hold(SETTLE_S);
 
-            // 2. Guarded descent to `grasp_depth_m` below the object's top between the fingers.
-            let grip_z = self.grip_height_m(s.grasp_depth_m);
+            // 2. Descent to Ein's grasp height (guarded: the arm stops if pushed back).
+            let grip_z = (self.model_height_m - s.grasp_below_model_m).max(MIN_FINGERTIP_HEIGHT_M);
             let descent = Move::new(hover, PalmPose { z_m: grip_z, ..hover }, (hover.z_m - grip_z) / DESCENT_SPEED_M_S);
             if self.follow_guarded(descent) {
                 // Landed on something: back off so the kinematic wrist does not keep pressing it into
@@ -201,16 +224,16 @@ impl<'a> Pick<'a> {
                 self.follow(Move::vertical(here, DESCENT_BACK_OFF_M, 0.05));
             }
 
-            self.scene.gripper.command(&mut self.scene.world, FingerCommand::Close { force_n });
+            self.scene.command(FingerCommand::Close { force_n });
             self.hold(CLOSE_S);
             grip_gap_m = self.scene.gripper.gap_m(&self.scene.world);
-            if grip_gap_m < CLOSED_GAP_M {
+            if grip_gap_m < self.scene.gripper.closed_gap_m() {
                 break 'trial (Stage::Close, Some(FailureReason::Missed));
             }
             let grip_pose = self.palm;
 
             // 3. Lift and shake.
-            self.follow(Move::vertical(grip_pose, s.lift_m, LIFT_S));
+            self.follow(Move::vertical(grip_pose, s.lift_m, arm_move_s(s.lift_m)));
             if !self.held() {
                 break 'trial (Stage::Lift, Some(FailureReason::SlippedOnLift));
             }
@@ -230,13 +253,18 @@ impl<'a> Pick<'a> {
             // table), open, move away.
             let here = self.palm;
             self.follow_until(
-                Move::new(here, PalmPose { z_m: grip_pose.z_m + 0.002, ..grip_pose }, LOWER_S),
+                Move::new(
+                    here,
+                    PalmPose { z_m: grip_pose.z_m + 0.002, ..grip_pose },
+                    arm_move_s(here.z_m - grip_pose.z_m),
+                ),
                 |scene| scene.object_touches_table(),
             );
-            self.scene.gripper.command(&mut self.scene.world, FingerCommand::Open { force_n });
+            self.scene.command(FingerCommand::Open { force_n });
             self.hold(OPEN_S);
             let low = self.palm;
-            self.follow(Move::new(low, PalmPose { z_m: hover.z_m + RETREAT_CLEARANCE_M, ..low }, RETREAT_S));
+            let away = PalmPose { z_m: hover.z_m + RETREAT_CLEARANCE_M, ..low };
+            self.follow(Move::new(low, away, arm_move_s(away.z_m - low.z_m)));
             self.hold(SETTLE_S);
             if self.scene.object_bottom_m() > LIFTED_CLEARANCE_M {
                 break 'trial (Stage::Release, Some(FailureReason::Stuck));
@@ -273,27 +301,8 @@ impl<'a> Pick<'a> {
 
     /// Still gripping (fingers not closed) with the object off the table.
     fn held(&self) -> bool {
-        self.scene.gripper.gap_m(&self.scene.world) >= CLOSED_GAP_M && self.scene.object_bottom_m() > LIFTED_CLEARANCE_M
-    }
-
-    /// Fingertip height for the grasp: `depth_m` below the highest point of the object in the region the
-    /// closing fingers sweep, never lower than just above the table. Over empty table the gripper goes
-    /// to the table (and will close on nothing).
-    fn grip_height_m(&self, depth_m: f32) -> f32 {
-        let spec = self.scene.gripper.spec;
-        let (c, s) = (libm::cosf(self.palm.closing_rad), libm::sinf(self.palm.closing_rad));
-        let mut top: Option<f32> = None;
-        let along_steps = (spec.max_opening_m / 0.005).round() as i32;
-        for i in 0..=along_steps {
-            let u = -spec.max_opening_m / 2.0 + i as f32 * 0.005;
-            for v in [-spec.pad_width_m / 2.0, 0.0, spec.pad_width_m / 2.0] {
-                let (x, y) = (self.palm.x_m + u * c - v * s, self.palm.y_m + u * s + v * c);
-                if let Some(h) = self.scene.object_height_at(x, y) {
-                    top = Some(top.map_or(h, |t: f32| t.max(h)));
-                }
-            }
-        }
-        top.map_or(MIN_FINGERTIP_HEIGHT_M, |t| (t - depth_m).max(MIN_FINGERTIP_HEIGHT_M))
+        self.scene.gripper.gap_m(&self.scene.world) >= self.scene.gripper.closed_gap_m()
+            && self.scene.object_bottom_m() > LIFTED_CLEARANCE_M
     }
 
     fn step(&mut self, palm: PalmPose) {
@@ -342,7 +351,7 @@ impl<'a> Pick<'a> {
         for f in g.fingers {
             // In the palm frame a finger may only move along x, at half its length above the tips.
             let local = palm.inverse_transform_point(self.scene.world.bodies[f].translation());
-            let dz = local.z - g.spec.finger_length_m / 2.0;
+            let dz = local.z - g.spec.pad_height_m / 2.0;
             let drift = (local.y * local.y + dz * dz).sqrt();
             self.max_finger_drift_m =
                 self.max_finger_drift_m.max(if drift.is_finite() { drift } else { f32::INFINITY });

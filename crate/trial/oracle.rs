@@ -30,11 +30,14 @@ pub struct OracleReport {
     pub arms: Vec<ArmEstimate>,
 }
 
-/// `trials` picks of one arm; trial `i` uses `derive_seed(seed, arm, i)`, so the estimate does not depend
-/// on which worker runs it or in which order.
+/// `trials` picks of one arm at the perceived model's height `model_height_m` for its cell; trial `i` uses
+/// `derive_seed(seed, arm, i)`, so the estimate does not depend on which worker runs it or in which order.
+/// The grasp height comes from a scan, so an oracle map is the ground truth for that scan (the CLI uses
+/// the scan of a session with the same seed).
 pub fn estimate_arm(
     object: &ObjectSpec,
     grasp: GraspCell,
+    model_height_m: f32,
     settings: &TrialSettings,
     seed: u64,
     trials: usize,
@@ -42,7 +45,7 @@ pub fn estimate_arm(
     let arm = grasp.arm();
     let mut successes = 0;
     for i in 0..trials {
-        if pick(object, grasp, settings, derive_seed(seed, arm as u64, i as u64), false)?.success {
+        if pick(object, grasp, model_height_m, settings, derive_seed(seed, arm as u64, i as u64), false)?.success {
             successes += 1;
         }
     }

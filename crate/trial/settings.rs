@@ -1,7 +1,27 @@
 //! Settings of a pick trial, with defaults and validation.
 
-use crate::scene::{GripperSpec, SceneSettings};
+use crate::scene::{GripperSpec, PadKind, SceneSettings};
 use serde::{Deserialize, Serialize};
+
+/// Baxter's default holding force, a fraction of the gripper's full force: `holding_force` 30 percent in
+/// `baxter_interface.Gripper` (`RethinkRobotics/baxter_interface`, `src/baxter_interface/gripper.py`,
+/// `valid_parameters`); Ein sets no force, so the default applies.
+pub const HOLDING_FORCE_FRACTION: f32 = 0.30;
+/// The gripper's full (100 percent) force, newtons. No Rethink document gives it; a third-party wrapper's
+/// comment maps 0-100 percent to 0-30 N (unverified), the gripper's URDF joint effort limit is 20 N (a
+/// simulation value). An assumption: 30 N (docs/physics.md shows the results at 100 percent too).
+pub const FULL_FORCE_N: f32 = 30.0;
+/// How far the fingertips go below the perceived model's height at the target cell, metres: Ein's pick
+/// height, 7 cm of `graspDepth` above the cell's model height for the end effector, whose fingertips are
+/// about 11 cm below it (`pickFlushFactor`), so about 4 cm below the model (h2r/ein 067f202e `ein.cpp`;
+/// the later d0a2a78 writes the same rule as `graspDepthOffset = -0.04`).
+pub const EIN_GRASP_BELOW_MODEL_M: f32 = 0.04;
+/// Ein's shake: the end effector jumps +0.2 m and back, twice (`shake it up and down`, h2r/ein 067f202e).
+pub const EIN_SHAKE_STROKE_M: f32 = 0.20;
+/// Duration of one 0.2 m half-stroke of the shake at Baxter's default joint position speed ratio, seconds:
+/// the shoulder pitch joint S1 turns 0.40 rad for it at 0.3 x 2.5 rad/s (the limiting joint; computed by
+/// [`crate::trial::arm`] from `baxter_description/urdf/baxter.urdf`, and checked there by a test).
+pub const BAXTER_SHAKE_HALF_STROKE_S: f32 = 0.54;
 
 /// Everything a trial depends on besides the object, the grasp and the seed. Plain data; use
 /// [`TrialSettings::validate`] before running.
@@ -13,20 +33,25 @@ pub struct TrialSettings {
     pub servo_noise_m: f32,
     /// Half-range of the uniform servo error of the closing angle, radians (a few degrees).
     pub servo_noise_rad: f32,
-    /// Squeeze of each finger, newtons: Baxter's default holding force, 30 % of the gripper's 35 N.
+    /// The fingertips: Rethink's rubber soft tip, or the hard round finger of the model before issue 11.
+    pub pad: PadKind,
+    /// Squeeze of each finger, newtons: Baxter's default holding force, [`HOLDING_FORCE_FRACTION`] of
+    /// [`FULL_FORCE_N`].
     pub grip_force_n: f32,
     /// Simulated seconds per step.
     pub timestep_s: f32,
     /// Solver substeps per step.
     pub solver_iterations: usize,
-    /// How deep the fingertips go below the highest point of the object between the fingers, metres.
-    pub grasp_depth_m: f32,
+    /// How far the fingertips go below the perceived model's height at the target cell, metres (Ein's
+    /// rule, [`EIN_GRASP_BELOW_MODEL_M`]); never below the table.
+    pub grasp_below_model_m: f32,
     /// Height of the lift after closing, metres.
     pub lift_m: f32,
-    /// Stroke of each shake movement (up 0.20 m, down, twice), metres.
+    /// Stroke of each shake movement (up, down, twice), metres.
     pub shake_stroke_m: f32,
-    /// Duration of one half-stroke of the shake, seconds (cosine profile: peak acceleration
-    /// `(pi / t)^2 * stroke / 2`, 15.8 m/s^2 for 0.2 m in 0.25 s).
+    /// Duration of one half-stroke of the shake, seconds, with a cosine profile (zero speed at both
+    /// ends; peak acceleration `(pi / t)^2 * stroke / 2`): [`BAXTER_SHAKE_HALF_STROKE_S`], 3.4 m/s^2 at
+    /// 0.2 m. The model before issue 11 used 0.25 s (15.8 m/s^2), from no source.
     pub shake_half_stroke_s: f32,
     /// Rate at which body poses are recorded when asked for, Hz.
     pub pose_sample_hz: f32,
@@ -38,13 +63,14 @@ impl Default for TrialSettings {
         Self {
             servo_noise_m: 0.003,
             servo_noise_rad: 3.0f32.to_radians(),
-            grip_force_n: 0.3 * 35.0,
+            pad: PadKind::Rubber,
+            grip_force_n: HOLDING_FORCE_FRACTION * FULL_FORCE_N,
             timestep_s: scene.timestep_s,
             solver_iterations: scene.solver_iterations,
-            grasp_depth_m: 0.02,
+            grasp_below_model_m: EIN_GRASP_BELOW_MODEL_M,
             lift_m: 0.10,
-            shake_stroke_m: 0.20,
-            shake_half_stroke_s: 0.25,
+            shake_stroke_m: EIN_SHAKE_STROKE_M,
+            shake_half_stroke_s: BAXTER_SHAKE_HALF_STROKE_S,
             pose_sample_hz: 30.0,
         }
     }
@@ -62,7 +88,7 @@ pub struct SettingError {
 impl TrialSettings {
     /// Checks every field; NaN and infinities are rejected everywhere.
     pub fn validate(&self) -> Result<(), SettingError> {
-        let spec = GripperSpec::default();
+        let spec = self.gripper();
         let checks: [(&'static str, f64, bool, &'static str); 10] = [
             ("servo_noise_m", self.servo_noise_m as f64, (0.0..=0.02).contains(&self.servo_noise_m), "0 to 0.02 m"),
             (
@@ -85,10 +111,10 @@ impl TrialSettings {
             ),
             ("solver_iterations", self.solver_iterations as f64, (1..=32).contains(&self.solver_iterations), "1 to 32"),
             (
-                "grasp_depth_m",
-                self.grasp_depth_m as f64,
-                self.grasp_depth_m > 0.0 && self.grasp_depth_m < spec.finger_length_m,
-                "above 0 and below the finger length",
+                "grasp_below_model_m",
+                self.grasp_below_model_m as f64,
+                self.grasp_below_model_m >= 0.0 && self.grasp_below_model_m < spec.finger_length_m,
+                "0 to below the finger length",
             ),
             ("lift_m", self.lift_m as f64, self.lift_m > 0.02 && self.lift_m <= 0.5, "0.02 to 0.5 m"),
             ("shake_stroke_m", self.shake_stroke_m as f64, (0.0..=0.5).contains(&self.shake_stroke_m), "0 to 0.5 m"),
@@ -110,6 +136,11 @@ impl TrialSettings {
             Some((name, value, _, expected)) => Err(SettingError { name, value, expected }),
             None => Ok(()),
         }
+    }
+
+    /// The gripper these settings put on the arm.
+    pub fn gripper(&self) -> GripperSpec {
+        GripperSpec::baxter(self.pad)
     }
 
     /// The scene's solver settings.

@@ -7,7 +7,7 @@ use super::scan::Scan;
 use crate::bandit::{Decision, Outcome, Posterior};
 use crate::evaluation::{self, Count, ObjectResult};
 use crate::objects;
-use crate::session::{self, PickEvent, SessionConfig};
+use crate::session::{self, CheckRound, PickEvent, SessionConfig};
 use tsify::{Ts, Tsify};
 use wasm_bindgen::prelude::*;
 
@@ -97,12 +97,14 @@ impl LearningSession {
         self.inner.perception().model.as_slice().to_vec()
     }
 
-    /// `picks` check picks at `arm` (the paper's Prior / Marginal columns), independent of training.
+    /// `picks` check picks at `arm`, independent of training: the paper's Prior column, or its Marginal
+    /// column when `marginal` is true (a round of its own, as `table1` draws it).
     #[wasm_bindgen(js_name = checkArm)]
-    pub fn check_arm(&self, arm: f64, picks: f64) -> Result<Ts<Count>, JsError> {
+    pub fn check_arm(&self, arm: f64, picks: f64, marginal: Option<bool>) -> Result<Ts<Count>, JsError> {
         let arm = errors::whole("arm", arm)?;
         let picks = u32::try_from(errors::whole("picks", picks)?).unwrap_or(u32::MAX);
-        Ok(self.inner.check_arm(arm, picks)?.into_ts()?)
+        let round = if marginal == Some(true) { CheckRound::Marginal } else { CheckRound::Prior };
+        Ok(self.inner.check_arm(arm, picks, round)?.into_ts()?)
     }
 }
 

@@ -3,17 +3,20 @@
 use super::errors;
 use crate::grasp::GraspCell;
 use crate::objects;
+use crate::session::perceived_height_m;
 use crate::trial::{self, PickReport, TrialRecord, TrialSettings};
 use tsify::{Ts, Tsify};
 use wasm_bindgen::prelude::*;
 
-/// One simulated pick of object `objectId` at arm `arm` (default trial settings), with the bodies' poses
-/// over time for animation.
+/// One simulated pick of object `objectId` at arm `arm` (default trial settings, at the height the scan of
+/// a session with `seed` gives the arm's cell), with the bodies' poses over time for animation.
 #[wasm_bindgen(js_name = pickTrial)]
 pub fn pick_trial(object_id: &str, arm: f64, seed: f64) -> Result<Ts<TrialRecord>, JsError> {
     let object = objects::by_id(object_id)?;
     let grasp = GraspCell::from_arm(errors::whole("arm", arm)?)?;
-    let record = trial::pick(&object, grasp, &TrialSettings::default(), errors::seed(seed)?, true)?;
+    let seed = errors::seed(seed)?;
+    let height_m = perceived_height_m(&object, seed, grasp)?;
+    let record = trial::pick(&object, grasp, height_m, &TrialSettings::default(), seed, true)?;
     Ok(record.into_ts()?)
 }
 
@@ -22,12 +25,9 @@ pub fn pick_trial(object_id: &str, arm: f64, seed: f64) -> Result<Ts<TrialRecord
 pub fn pick_many(object_id: &str, arm: f64, seed: f64, trials: f64) -> Result<Ts<PickReport>, JsError> {
     let object = objects::by_id(object_id)?;
     let grasp = GraspCell::from_arm(errors::whole("arm", arm)?)?;
-    let report = trial::pick_many(
-        &object,
-        grasp,
-        &TrialSettings::default(),
-        errors::seed(seed)?,
-        errors::whole("trials", trials)?,
-    )?;
+    let seed = errors::seed(seed)?;
+    let height_m = perceived_height_m(&object, seed, grasp)?;
+    let report =
+        trial::pick_many(&object, grasp, height_m, &TrialSettings::default(), seed, errors::whole("trials", trials)?)?;
     Ok(report.into_ts()?)
 }

@@ -5,7 +5,17 @@ use grasp_bandit::objects::{Material, ObjectSpec, Part, PartShape};
 
 /// A part at `translation_m` with no rotation, 0.1 kg, friction 0.8.
 pub fn part(shape: PartShape, translation_m: [f32; 3], transparent: bool) -> Part {
-    Part { shape, translation_m, rotation_rad: [0.0; 3], mass_kg: 0.1, friction: 0.8, transparent }
+    Part {
+        shape,
+        translation_m,
+        rotation_rad: [0.0; 3],
+        mass_kg: 0.1,
+        friction: 0.8,
+        material: Material::Rubber,
+        compliance_m_per_n: 0.0,
+        max_give_m: 0.0,
+        transparent,
+    }
 }
 
 /// A box of half extents (hx, hy, hz) standing on the table at the workspace centre.

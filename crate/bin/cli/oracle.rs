@@ -3,6 +3,7 @@
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use grasp_bandit::objects::by_id;
+use grasp_bandit::session::perceived_model;
 use grasp_bandit::trial::oracle::{arms, estimate_arm, report};
 use grasp_bandit::trial::TrialSettings;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -35,6 +36,8 @@ pub fn run(args: Args) -> Result<(), CliError> {
         return Err(CliError::new("--trials-per-arm must be at least 1"));
     }
     let settings = TrialSettings::default();
+    // Grasp heights from the scan a session with this seed makes: the map is that session's ground truth.
+    let model = perceived_model(&object, args.seed)?;
     let grasps = arms(!args.all_cells);
     let bar = ProgressBar::new(grasps.len() as u64);
     bar.set_style(
@@ -44,7 +47,7 @@ pub fn run(args: Args) -> Result<(), CliError> {
     let estimates = grasps
         .par_iter()
         .map(|g| {
-            let e = estimate_arm(&object, *g, &settings, args.seed, args.trials_per_arm);
+            let e = estimate_arm(&object, *g, model.height_m(g.ix, g.iy), &settings, args.seed, args.trials_per_arm);
             done.fetch_add(1, Ordering::Relaxed);
             bar.inc(1);
             e

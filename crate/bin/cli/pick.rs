@@ -2,6 +2,7 @@
 
 use grasp_bandit::grasp::GraspCell;
 use grasp_bandit::objects::by_id;
+use grasp_bandit::session::perceived_height_m;
 use grasp_bandit::trial::{pick_many, TrialSettings};
 
 use crate::CliError;
@@ -38,7 +39,9 @@ pub fn run(args: Args) -> Result<(), CliError> {
         (None, Some([ix, iy]), Some(o)) => GraspCell::new(*ix, *iy, o)?,
         _ => return Err(CliError::new("give --arm ID or --cell IX IY --orientation O")),
     };
-    let report = pick_many(&object, grasp, &TrialSettings::default(), args.seed, args.trials)?;
+    // The grasp height comes from the scan a session with this seed makes.
+    let height_m = perceived_height_m(&object, args.seed, grasp)?;
+    let report = pick_many(&object, grasp, height_m, &TrialSettings::default(), args.seed, args.trials)?;
     if args.json {
         println!("{}", serde_json::to_string(&report)?);
         return Ok(());
