@@ -10,9 +10,10 @@ use grasp_bandit::trial::{pick, TrialSettings};
 use std::hint::black_box;
 use std::time::Instant;
 
-/// (object, ix, iy, orientation): a full successful trial, an early failure, a drop in the shake.
+/// (object, ix, iy, orientation): a full successful trial (the garlic press across its handles), an early
+/// failure (the triangle block's sloped faces), and a success on a thin edge (the ruler).
 const CASES: [(&str, usize, usize, usize); 3] =
-    [("triangle-block", 10, 10, 2), ("triangle-block", 10, 10, 0), ("garlic-press", 10, 10, 2)];
+    [("garlic-press", 10, 10, 2), ("triangle-block", 10, 10, 0), ("ruler", 10, 10, 2)];
 
 fn trials(c: &mut Criterion) {
     let settings = TrialSettings::default();

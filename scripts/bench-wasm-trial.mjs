@@ -19,9 +19,9 @@ const api = await import(pathToFileURL(join(root, "pkg", "node.mjs")).href);
 
 const arm = (ix, iy, o) => (iy * 21 + ix) * 4 + o;
 const cases = [
-  ["triangle-block", arm(10, 10, 2), "full successful trial"],
+  ["garlic-press", arm(10, 10, 2), "full successful trial"],
   ["triangle-block", arm(10, 10, 0), "early failure (sloped faces)"],
-  ["garlic-press", arm(10, 10, 2), "dropped in the shake"],
+  ["ruler", arm(10, 10, 2), "success on a thin edge"],
 ];
 const seed = 10000;
 let allSame = true;
