@@ -10,8 +10,10 @@
 //! - [`Ocb`]: Ordered Confidence Bound, loose and union-bound ("tight") thresholds.
 //! - [`Thompson`], [`Uniform`]: budget-bound baselines.
 //! - [`Hdoc`]: the good-arm-identification baseline of Kano et al. (2019).
+//! - [`NeighbourPcb`]: PCB whose score also counts neighbouring grasps' pulls (docs/learner.md).
 
 pub mod hdoc;
+pub mod neighbour;
 pub mod ocb;
 pub mod params;
 pub mod pcb;
@@ -31,6 +33,7 @@ use std::str::FromStr;
 use serde::{Deserialize, Serialize};
 
 pub use hdoc::Hdoc;
+pub use neighbour::{ArmGrid, Kernel, NeighbourPcb};
 pub use ocb::Ocb;
 pub use params::{validate_prior, Params};
 pub use pcb::Pcb;
@@ -50,9 +53,9 @@ pub enum BanditError {
     NoArms,
     #[error("prior of arm {arm} is {value}, must be finite and in [0, 1]")]
     Prior { arm: usize, value: f64 },
-    #[error("arm {arm} was observed but the algorithm asked for {expected:?}")]
+    #[error("arm {arm} was observed but {}", due_arm(.expected))]
     UnexpectedArm { arm: usize, expected: Option<usize> },
-    #[error("unknown algorithm {0:?} (expected one of pcb, ocb, ocb-tight, thompson, uniform, hdoc)")]
+    #[error("unknown algorithm {0:?} (expected one of pcb, ocb, ocb-tight, thompson, uniform, hdoc, neighbour-pcb)")]
     UnknownAlgorithm(String),
     #[error("{prior} prior entries but {outcomes} outcome lists: there must be one of each per arm")]
     ArmCountMismatch { prior: usize, outcomes: usize },
@@ -60,12 +63,23 @@ pub enum BanditError {
     OutcomeNotBinary { arm: usize, index: usize, value: u8 },
     #[error("arm {arm} is pulled {pulls} times but has only {available} outcomes")]
     OutcomesExhausted { arm: usize, pulls: usize, available: usize },
+    #[error("{arms} prior entries but the arm grid has {grid} arms")]
+    GridMismatch { arms: usize, grid: usize },
     #[error("the search stopped without a decision (an algorithm broke the Bandit protocol)")]
     Stalled,
 }
 
+/// The arm a search asked for, in words (for [`BanditError::UnexpectedArm`]).
+fn due_arm(expected: &Option<usize>) -> String {
+    match expected {
+        Some(arm) => format!("the algorithm asked for arm {arm}"),
+        None => "the search has ended: no arm is due".to_owned(),
+    }
+}
+
 /// How a search ended.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, tsify::Tsify)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "lowercase")]
 pub enum OutcomeKind {
     /// The policy accepted the arm just pulled.
@@ -76,15 +90,28 @@ pub enum OutcomeKind {
     Exhausted,
 }
 
+impl OutcomeKind {
+    /// The JSON name (`accepted`, `budget`, `exhausted`).
+    pub fn name(self) -> &'static str {
+        match self {
+            OutcomeKind::Accepted => "accepted",
+            OutcomeKind::Budget => "budget",
+            OutcomeKind::Exhausted => "exhausted",
+        }
+    }
+}
+
 /// The end of a search: how it ended and the arm it returns.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, tsify::Tsify)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Outcome {
     pub kind: OutcomeKind,
     pub arm: usize,
 }
 
 /// What a browser shows about one arm after a step.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, tsify::Tsify)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct ArmState {
     pub successes: u32,
     pub failures: u32,
@@ -102,8 +129,8 @@ pub struct ArmState {
 /// `next_arm()` is `None` exactly when `decision()` is `Some`. Calling `next_arm` twice without observing
 /// returns the same arm.
 ///
-/// An algorithm implements the rule (`next_arm`, `observe`, `recommendation`) and how it scores and judges
-/// an arm (`score`, `verdict`); the evidence lives in its [`Tally`].
+/// An algorithm implements its rule (`next_arm`, `observe`) and how it scores and judges an arm (`score`,
+/// `verdict`); the evidence, the stop rules and the return rule live in its [`Tally`].
 pub trait Bandit {
     /// The evidence and run state.
     fn tally(&self) -> &Tally;
@@ -112,8 +139,10 @@ pub trait Bandit {
     /// Records the reward of pulling `arm`, which must be the arm `next_arm` returned.
     fn observe(&mut self, arm: usize, success: bool) -> Result<(), BanditError>;
     /// The arm the return rule would pick now (the tried arm with the highest posterior mean), if any arm
-    /// has been tried.
-    fn recommendation(&self) -> Option<usize>;
+    /// has been tried. The same rule for every algorithm: [`Tally::recommendation`].
+    fn recommendation(&self) -> Option<usize> {
+        self.tally().recommendation()
+    }
     /// The algorithm's own selection score of an arm in range; by default its posterior mean.
     fn score(&self, arm: usize) -> f64 {
         self.tally().posteriors()[arm].mean()
@@ -155,7 +184,8 @@ pub trait Bandit {
 }
 
 /// The algorithms by their JSON / CLI names.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize, tsify::Tsify)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "kebab-case")]
 pub enum Algorithm {
     Pcb,
@@ -164,11 +194,19 @@ pub enum Algorithm {
     Thompson,
     Uniform,
     Hdoc,
+    NeighbourPcb,
 }
 
 impl Algorithm {
-    pub const ALL: [Algorithm; 6] =
-        [Algorithm::Pcb, Algorithm::Ocb, Algorithm::OcbTight, Algorithm::Thompson, Algorithm::Uniform, Algorithm::Hdoc];
+    pub const ALL: [Algorithm; 7] = [
+        Algorithm::Pcb,
+        Algorithm::Ocb,
+        Algorithm::OcbTight,
+        Algorithm::Thompson,
+        Algorithm::Uniform,
+        Algorithm::Hdoc,
+        Algorithm::NeighbourPcb,
+    ];
 
     /// The JSON / CLI name.
     pub fn name(self) -> &'static str {
@@ -179,6 +217,7 @@ impl Algorithm {
             Algorithm::Thompson => "thompson",
             Algorithm::Uniform => "uniform",
             Algorithm::Hdoc => "hdoc",
+            Algorithm::NeighbourPcb => "neighbour-pcb",
         }
     }
 
@@ -191,6 +230,7 @@ impl Algorithm {
             Algorithm::Thompson => Box::new(Thompson::new(params, prior, seed)?),
             Algorithm::Uniform => Box::new(Uniform::new(params, prior)?),
             Algorithm::Hdoc => Box::new(Hdoc::new(params, prior)?),
+            Algorithm::NeighbourPcb => Box::new(NeighbourPcb::new(params, prior)?),
         })
     }
 }

@@ -26,7 +26,8 @@ use serde::{Deserialize, Serialize};
 /// An object of the catalog in its reference pose. Invariant: at least one part; the object's frame has
 /// its origin on the table top at the workspace centre, z up, and every part rests at z >= 0 with the
 /// lowest point at z = 0.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, tsify::Tsify)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct ObjectSpec {
     /// The paper's name in kebab-case, e.g. `clear-pitcher`.
     pub id: String,
@@ -55,12 +56,12 @@ pub enum ObjectError {
 }
 
 /// One line of the `objects` listing (CLI and wasm): what an object is, without its geometry.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, tsify::Tsify)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct ObjectSummary {
     pub id: String,
     pub name: String,
     /// Total mass, kilograms.
-    #[serde(rename = "mass")]
     pub mass_kg: f32,
     /// Number of rigid parts.
     pub parts: usize,
@@ -125,9 +126,11 @@ impl ObjectSpec {
             if !(part.friction.is_finite() && part.friction >= 0.0) {
                 return invalid(format!("part {i} has friction {}", part.friction));
             }
-            if !(part.compliance_m_per_n.is_finite() && part.compliance_m_per_n >= 0.0)
-                || !(part.max_give_m.is_finite() && part.max_give_m >= 0.0)
-            {
+            let give_ok = part.compliance_m_per_n.is_finite()
+                && part.compliance_m_per_n >= 0.0
+                && part.max_give_m.is_finite()
+                && part.max_give_m >= 0.0;
+            if !give_ok {
                 return invalid(format!(
                     "part {i} has compliance {} m/N up to {} m",
                     part.compliance_m_per_n, part.max_give_m

@@ -41,7 +41,7 @@ impl PadContacts {
 }
 
 impl PhysicsHooks for PadContacts {
-    fn modify_solver_contacts(&self, ctx: &mut ContactModificationContext) {
+    fn modify_solver_contacts(&self, ctx: &mut ContactModificationContext<'_>) {
         let (pad, other, pad_is_first) = if let Some(i) = self.pads.iter().position(|p| *p == ctx.collider1) {
             (i, ctx.collider2, true)
         } else if let Some(i) = self.pads.iter().position(|p| *p == ctx.collider2) {

@@ -24,7 +24,8 @@ use rapier3d::prelude::*;
 use serde::{Deserialize, Serialize};
 
 /// Which fingertip the gripper wears.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, tsify::Tsify)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum PadKind {
     /// Rethink's `basic_soft_tip`: a flat 16 x 37 mm rubber pad, 7 mm thick; rubber friction against the
@@ -74,8 +75,8 @@ pub const SOFT_TIP_SIZE_M: [f32; 3] = [0.016, 0.007, 0.037];
 
 impl GripperSpec {
     /// Gap between the pad faces at finger travel `travel_m` in slot `slot`, metres (negative: the pads
-    /// would overlap, i.e. they have met). From `rethink_electric_gripper.xacro` (finger offset `(slot - 1)
-    /// * 0.0095 - 0.011`), `standard_narrow.xacro` (tip 0.01725 outward) and `basic_soft_tip.xacro` (pad
+    /// would overlap, i.e. they have met). From `rethink_electric_gripper.xacro` (finger offset
+    /// `(slot - 1) * 0.0095 - 0.011`), `standard_narrow.xacro` (tip 0.01725 outward) and `basic_soft_tip.xacro` (pad
     /// centre 0.0045 inward, 0.007 thick): each face sits `offset + travel + 0.01725 - 0.0045 - 0.0035`
     /// from the centre.
     pub fn soft_tip_gap_m(slot: u32, travel_m: f32) -> f32 {

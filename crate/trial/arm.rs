@@ -25,6 +25,8 @@ pub struct Joint {
 const HALF_PI: f64 = std::f64::consts::FRAC_PI_2;
 
 /// The left arm's mount on the torso (`left_torso_arm_mount`).
+// The URDF writes the mount's yaw as 0.7854, not pi/4: keep its figure.
+#[allow(clippy::approx_constant)]
 pub const MOUNT: Joint = Joint {
     name: "left_torso_arm_mount",
     rpy: [0.0, 0.0, 0.7854],
@@ -126,8 +128,9 @@ pub fn straight_down(seed: [f64; 7], target_m: [f64; 3]) -> Option<[f64; 7]> {
             for r in 0..7 {
                 if r != c {
                     let f = a[r][c] / a[c][c];
-                    for k in c..8 {
-                        a[r][k] -= f * a[c][k];
+                    let pivot_row = a[c];
+                    for (x, p) in a[r][c..].iter_mut().zip(&pivot_row[c..]) {
+                        *x -= f * p;
                     }
                 }
             }

@@ -15,11 +15,13 @@
 //! is in docs/physics.md with its source.
 
 pub mod arm;
+mod count;
 pub mod oracle;
 pub mod record;
 pub mod settings;
 pub mod trajectory;
 
+pub use count::Count;
 pub use record::{BodyPose, FailureReason, PoseFrame, Stage, TrialRecord};
 pub use settings::{SettingError, TrialSettings};
 
@@ -113,7 +115,8 @@ pub fn pick(
 pub use crate::seed::derive_seed;
 
 /// The short form of a trial that `pick` prints (docs/cli.md).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, tsify::Tsify)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct TrialSummary {
     pub success: bool,
     pub stage: Stage,
@@ -121,7 +124,8 @@ pub struct TrialSummary {
 }
 
 /// The answer of the `pick` operation: `{"trials": [...], "successes": n}`.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, tsify::Tsify)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct PickReport {
     pub trials: Vec<TrialSummary>,
     pub successes: usize,

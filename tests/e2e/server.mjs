@@ -3,6 +3,7 @@
 //   another folder (a wasm package built elsewhere).
 // - serveFolder(dir): a plain static server of one folder and nothing else, as a static host would serve it.
 // - launchBrowser(): Debian's Chromium through playwright-core (never a downloaded browser).
+// - animationFps(page): the demo's frame rate while a pick animates.
 
 import { spawn } from 'node:child_process';
 import { createServer } from 'node:http';
@@ -91,11 +92,15 @@ export function launchBrowser() {
 /**
  * Opens `url` in a new context and waits until the page is interactive or says why it cannot be. Returns
  * {context, page, errors, wall, loadError}: `errors` collects console errors, uncaught exceptions, failed and
- * HTTP >= 400 requests, and any request that leaves `origin` (the page must work offline).
+ * HTTP >= 400 requests, and any request that leaves `origin` (the page must work offline). `cores` makes the
+ * page see that many cores (navigator.hardwareConcurrency), for its worker pool.
  */
-export async function openDemo(browser, url, { viewport = { width: 1400, height: 1000 }, timeoutMs = 30000 } = {}) {
+export async function openDemo(browser, url, { viewport = { width: 1400, height: 1000 }, timeoutMs = 30000, cores } = {}) {
   const origin = new URL(url).origin;
   const context = await browser.newContext({ viewport });
+  if (cores !== undefined) {
+    await context.addInitScript((n) => Object.defineProperty(Navigator.prototype, 'hardwareConcurrency', { get: () => n }), cores);
+  }
   const page = await context.newPage();
   const errors = [];
   page.on('console', (m) => { if (m.type() === 'error') errors.push(`console: ${m.text()}`); });
@@ -112,4 +117,23 @@ export async function openDemo(browser, url, { viewport = { width: 1400, height:
   const wall = Date.now() - t0;
   const loadError = await page.evaluate(() => window.__demo.loadError);
   return { context, page, errors, wall, loadError };
+}
+
+/**
+ * Frames per second while the demo's current pick animates: a requestAnimationFrame counter in the page that
+ * runs until the animation is over (at least 300 ms, at most 20 s). Returns {fps, ms, scene}: `scene` is the
+ * 3D view's own count of the frames it drew per second.
+ */
+export function animationFps(page) {
+  return page.evaluate(() => new Promise((res) => {
+    let n = 0;
+    const t0 = performance.now();
+    const f = () => {
+      n += 1;
+      const ms = performance.now() - t0;
+      if ((window.__demo.animating() || ms < 300) && ms < 20000) requestAnimationFrame(f);
+      else res({ fps: (n * 1000) / ms, ms, scene: window.__demo.fps() });
+    };
+    requestAnimationFrame(f);
+  }));
 }
