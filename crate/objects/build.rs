@@ -1,9 +1,21 @@
-//! Small constructors the catalog is written with: one part of a given shape, material and mass, placed
-//! in the object frame (metres, z up, origin on the table top at the object's reference centre).
+//! Small constructors the catalog is written with: an object spec from its parts, and one part of a given
+//! shape, material and mass, placed in the object frame (metres, z up, origin on the table top at the
+//! object's reference centre).
 
 use std::f32::consts::{FRAC_PI_2, TAU};
 
-use super::{Material, Part, PartShape};
+use super::{Material, ObjectSpec, Part, PartShape};
+
+/// An object spec; the id is the paper's name in kebab-case.
+pub(super) fn spec(name: &str, material: Material, description: &str, parts: Vec<Part>) -> ObjectSpec {
+    ObjectSpec {
+        id: name.to_lowercase().replace(' ', "-"),
+        name: name.to_owned(),
+        description: description.to_owned(),
+        material,
+        parts,
+    }
+}
 
 /// A part with the material's friction, opaque to the IR sensor.
 pub fn part(shape: PartShape, centre_m: [f32; 3], rotation_rad: [f32; 3], material: Material, mass_kg: f32) -> Part {

@@ -1,6 +1,6 @@
 //! The catalog: the paper's 30 objects in the order of Table 1, looked up by kebab-case id.
 
-use super::{household, kitchen, medical, toys, Material, ObjectError, ObjectSpec, ObjectSummary, Part};
+use super::{household, kitchen, medical, toys, ObjectError, ObjectSpec, ObjectSummary};
 
 /// Builds one object of the catalog.
 type Builder = fn() -> ObjectSpec;
@@ -60,15 +60,4 @@ pub fn by_id(id: &str) -> Result<ObjectSpec, ObjectError> {
 /// The `objects` listing: one summary per object, in the order of the paper's Table 1.
 pub fn summaries() -> Vec<ObjectSummary> {
     catalog().iter().map(ObjectSpec::summary).collect()
-}
-
-/// An object spec; the id is the paper's name in kebab-case.
-pub(super) fn spec(name: &str, material: Material, description: &str, parts: Vec<Part>) -> ObjectSpec {
-    ObjectSpec {
-        id: name.to_lowercase().replace(' ', "-"),
-        name: name.to_owned(),
-        description: description.to_owned(),
-        material,
-        parts,
-    }
 }

@@ -5,7 +5,6 @@
 //! product weights.
 
 use super::build::*;
-use super::catalog::spec;
 use super::{Material, ObjectSpec};
 
 /// A 20 cm wooden school ruler lying flat along x.

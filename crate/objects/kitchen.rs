@@ -5,7 +5,6 @@
 //! finger inside; closed ones (lidded, upside down) are solid.
 
 use super::build::*;
-use super::catalog::spec;
 use super::{Material, ObjectSpec, Part};
 
 /// Points of a spherical cap (a dome) on the horizontal plane `z0_m`, centred on `(cx, cy)`: the part of a

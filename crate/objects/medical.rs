@@ -2,7 +2,6 @@
 //! sees through them (to the plunger inside, where there is one).
 
 use super::build::*;
-use super::catalog::spec;
 use super::{Material, ObjectSpec};
 
 /// A bulb syringe (a large baster-type syringe) lying along x: a 5.5 cm rubber bulb at -x, flattened

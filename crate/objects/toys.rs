@@ -1,7 +1,6 @@
 //! Toys and blocks: triangle block, wooden train, dragon, helicopter, icosahedron, toy egg, yellow boat.
 
 use super::build::*;
-use super::catalog::spec;
 use super::{Material, ObjectSpec};
 
 /// A wooden unit-block triangle (half of a square half-unit block cut along its diagonal) lying on its long
