@@ -28,7 +28,7 @@ fn the_pads_are_the_basic_soft_tip() {
 fn the_stroke_is_the_rethink_gripper_in_slot_1() {
     // rethink_electric_gripper.xacro: each finger 0..0.020833 m, slots 9.5 mm apart.
     assert_eq!((FINGER_TRAVEL_M, SLOT_PITCH_M, FINGER_SLOT), (0.020833, 0.0095, 1));
-    // The slots' ranges (baxter-facts: roughly 0-38, 16-57, 35-76, 54-95 mm).
+    // The slots' ranges (docs/physics.md, "Stroke": 0-38.2, 15.5-57.2, 34.5-76.2, 53.5-95.2 mm; the pads meet before 0).
     let range = |slot| (GripperSpec::soft_tip_gap_m(slot, 0.0), GripperSpec::soft_tip_gap_m(slot, FINGER_TRAVEL_M));
     for (slot, lo_mm, hi_mm) in [(1, -3.5, 38.2), (2, 15.5, 57.2), (3, 34.5, 76.2), (4, 53.5, 95.2)] {
         let (lo, hi) = range(slot);
