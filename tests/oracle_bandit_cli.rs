@@ -6,6 +6,7 @@
 
 mod cli_support;
 use cli_support::{assert_bad_input, assert_io_failure, assert_usage_error, grasp_bandit, stdout_json};
+use grasp_bandit::bandit::neighbour::DEVELOPMENT_OBJECTS;
 use grasp_bandit::bandit::{Algorithm, Kernel};
 use grasp_bandit::evaluation::oracle_bandit::{OracleBanditConfig, OracleBench, OracleMap, OracleMapJson};
 
@@ -52,8 +53,11 @@ fn the_cli_report_is_the_library_s_sequential_run() {
 
 #[test]
 fn the_fitted_kernel_is_printed() {
-    let json =
-        stdout_json(&grasp_bandit(&["oracle-bandit", "--oracle-dir", "data/learner-dev", "--fit-kernel", "--json"]));
+    // Every fifth object of Table 1 from the first, as docs/learner.md says.
+    let fifth: Vec<String> = grasp_bandit::objects::catalog().into_iter().step_by(5).map(|o| o.id).collect();
+    assert_eq!(fifth, DEVELOPMENT_OBJECTS);
+    let objects = DEVELOPMENT_OBJECTS.join(",");
+    let json = stdout_json(&grasp_bandit(&["oracle-bandit", "--objects", &objects, "--fit-kernel", "--json"]));
     assert_eq!(json["objects"].as_array().unwrap().len(), 6);
     // The defaults are these, rounded to two digits.
     let d = Kernel::DEFAULT;

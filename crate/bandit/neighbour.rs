@@ -79,6 +79,10 @@ pub struct Kernel {
     pub turned: LogLikelihoodRatios,
 }
 
+/// The objects the default kernel is fitted on and the model was developed on: every fifth object of Table
+/// 1 from the first. No reported figure is taken on them alone (docs/learner.md).
+pub const DEVELOPMENT_OBJECTS: [&str; 6] = ["brush", "shoe", "blue-salt-shaker", "mug", "wooden-train", "icosahedron"];
+
 impl Kernel {
     /// Largest magnitude of one log likelihood ratio (a factor of e^20 = 5e8 on the odds): far beyond any
     /// ratio a map of a few hundred arms can show, and small enough that no sum of them overflows.
@@ -87,14 +91,14 @@ impl Kernel {
     /// No evidence shared: [`NeighbourPcb`] then pulls exactly the arms [`super::Pcb`] pulls.
     pub const NONE: Kernel = Kernel::uniform(LogLikelihoodRatios { success: 0.0, failure: 0.0 });
 
-    /// The default ratios: [`Kernel::from_tables`] of the development maps of docs/learner.md ("Parameters"),
-    /// six objects (every fifth of Table 1 from the first) that no reported figure is taken on, rounded to two
-    /// digits. `grasp-bandit oracle-bandit --oracle-dir data/learner-dev --fit-kernel` reproduces them.
+    /// The default ratios: [`Kernel::from_tables`] of the oracle maps of the [`DEVELOPMENT_OBJECTS`]
+    /// (docs/learner.md, "Parameters"), rounded to two digits. `grasp-bandit oracle-bandit --objects
+    /// brush,shoe,blue-salt-shaker,mug,wooden-train,icosahedron --fit-kernel` reproduces them.
     pub const DEFAULT: Kernel = Kernel {
-        along: LogLikelihoodRatios { success: 2.62, failure: -0.81 },
-        across: LogLikelihoodRatios { success: 1.56, failure: -0.36 },
-        oblique: LogLikelihoodRatios { success: 1.71, failure: -0.39 },
-        turned: LogLikelihoodRatios { success: 0.53, failure: -0.08 },
+        along: LogLikelihoodRatios { success: 2.10, failure: -1.85 },
+        across: LogLikelihoodRatios { success: 2.06, failure: -1.31 },
+        oblique: LogLikelihoodRatios { success: 2.06, failure: -1.39 },
+        turned: LogLikelihoodRatios { success: 1.72, failure: -1.13 },
     };
 
     /// The same ratios in every relation.

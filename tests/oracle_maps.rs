@@ -1,0 +1,67 @@
+//! The committed oracle maps (`data/oracle/`, written by `make oracle`) are of the current physics: every
+//! object of the catalog has one, each file's settings are today's trial and perception defaults, and a
+//! sample of its arms simulated again gives exactly its counts. A physics change that leaves the maps stale
+//! fails here, whether it changed a setting or only the code.
+#![cfg(not(target_arch = "wasm32"))]
+
+use std::path::Path;
+
+use grasp_bandit::grasp::GraspCell;
+use grasp_bandit::objects;
+use grasp_bandit::perception::PerceptionSettings;
+use grasp_bandit::session::perceived_model;
+use grasp_bandit::trial::oracle::{estimate_arm, OracleReport};
+use grasp_bandit::trial::TrialSettings;
+use serde_json::Value;
+
+/// The map of `id` as committed: its `produced_by` and its body.
+fn map(id: &str) -> (Value, OracleReport) {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("data/oracle").join(format!("{id}.json"));
+    let text = std::fs::read_to_string(&path)
+        .unwrap_or_else(|e| panic!("{}: {e}; regenerate the maps with `make oracle`", path.display()));
+    let doc: Value = serde_json::from_str(&text).unwrap();
+    (doc["produced_by"].clone(), serde_json::from_value(doc).unwrap())
+}
+
+#[test]
+fn every_object_has_a_map_of_the_current_settings() {
+    // Through the text, as the CLI writes them (an f32 0.04 reads 0.04).
+    let as_written = |v: String| serde_json::from_str::<Value>(&v).unwrap();
+    let trial = as_written(serde_json::to_string(&TrialSettings::default()).unwrap());
+    let perception = as_written(serde_json::to_string(&PerceptionSettings::default()).unwrap());
+    for object in objects::catalog() {
+        let (produced_by, report) = map(&object.id);
+        let stale = "is stale: regenerate the maps with `make oracle`";
+        assert_eq!(produced_by["command"], "oracle", "{}", object.id);
+        assert_eq!(produced_by["settings"]["trial"], trial, "{}'s map {stale}", object.id);
+        assert_eq!(produced_by["settings"]["perception"], perception, "{}'s map {stale}", object.id);
+        assert_eq!(report.object, object.id);
+        assert!(report.trials_per_arm >= 8, "{}: at least 8 trials an arm", object.id);
+        let inner =
+            (0..grasp_bandit::grasp::ARM_COUNT).filter(|&a| GraspCell::from_arm(a).is_ok_and(|g| g.is_inner())).count();
+        assert_eq!(report.arms.len(), inner, "{}: every inner arm", object.id);
+    }
+}
+
+#[test]
+fn a_sample_of_arms_simulated_again_gives_the_maps_counts() {
+    let settings = TrialSettings::default();
+    for object in objects::catalog() {
+        let (_, report) = map(&object.id);
+        let model = perceived_model(&object, report.seed).unwrap();
+        // The best arm (where the physics decides most) and one from the middle of the list.
+        let best = report.arms.iter().max_by(|a, b| a.rate.total_cmp(&b.rate).then(b.arm.cmp(&a.arm))).unwrap();
+        for stored in [best, &report.arms[report.arms.len() / 2]] {
+            let g = GraspCell::from_arm(stored.arm).unwrap();
+            let again =
+                estimate_arm(&object, g, model.height_m(g.ix, g.iy), &settings, report.seed, stored.trials).unwrap();
+            assert_eq!(
+                (again.successes, again.trials),
+                (stored.successes, stored.trials),
+                "{} arm {}: the map is stale; regenerate it with `make oracle`",
+                object.id,
+                stored.arm
+            );
+        }
+    }
+}
