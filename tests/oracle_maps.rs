@@ -25,16 +25,17 @@ fn map(id: &str) -> (Value, OracleReport) {
 
 #[test]
 fn every_object_has_a_map_of_the_current_settings() {
-    // Through the text, as the CLI writes them (an f32 0.04 reads 0.04).
-    let as_written = |v: String| serde_json::from_str::<Value>(&v).unwrap();
-    let trial = as_written(serde_json::to_string(&TrialSettings::default()).unwrap());
-    let perception = as_written(serde_json::to_string(&PerceptionSettings::default()).unwrap());
     for object in objects::catalog() {
         let (produced_by, report) = map(&object.id);
         let stale = "is stale: regenerate the maps with `make oracle`";
         assert_eq!(produced_by["command"], "oracle", "{}", object.id);
-        assert_eq!(produced_by["settings"]["trial"], trial, "{}'s map {stale}", object.id);
-        assert_eq!(produced_by["settings"]["perception"], perception, "{}'s map {stale}", object.id);
+        // A setting added later is missing from the file and takes its default, which must then be the
+        // behaviour the map was made with (the next test re-simulates a sample to catch it if not).
+        let trial: TrialSettings = serde_json::from_value(produced_by["settings"]["trial"].clone()).unwrap();
+        let perception: PerceptionSettings =
+            serde_json::from_value(produced_by["settings"]["perception"].clone()).unwrap();
+        assert_eq!(trial, TrialSettings::default(), "{}'s map {stale}", object.id);
+        assert_eq!(perception, PerceptionSettings::default(), "{}'s map {stale}", object.id);
         assert_eq!(report.object, object.id);
         assert!(report.trials_per_arm >= 8, "{}: at least 8 trials an arm", object.id);
         let inner =
