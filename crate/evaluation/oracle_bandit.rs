@@ -9,8 +9,10 @@
 //! Each run follows [`run_protocol`] exactly as the robot's Table 1 does, with the object's real prior (the
 //! scan of a learning session with seed `scan_seed`). Draws are common random numbers: the n-th pull of arm a
 //! in run r gets the same uniform number under every algorithm, so algorithms are compared on paired seeds.
-//! Everything is sequential and deterministic; the CLI spreads [`OracleBench::run`] calls over threads.
+//! Everything is sequential and deterministic; the CLI spreads [`OracleBench::run`] calls over threads. One
+//! run can also be stepped a pull at a time ([`OracleBench::session`], [`OracleSession`]), with the same draws.
 
+use std::borrow::Cow;
 use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
@@ -366,14 +368,45 @@ pub struct OracleRun {
     pub learned_rate: f64,
 }
 
-/// The protocol's picks drawn from an oracle map; the bandit searches the map's region.
-struct OraclePicks<'a> {
-    map: &'a OracleMap,
+/// One run of one algorithm on an object's oracle map, a training pull at a time: a run of
+/// [`OracleBench::run`] made steppable (the demo's race steps two of them side by side). Every draw is keyed
+/// by (run seed, stream, arm, pick number), so the pulls, the decision and the checks are those of
+/// [`OracleBench::run`] for the same object, algorithm and run, however the session is stepped, and the
+/// checks may come before, between or after the training pulls. Arms are region arms ([`Region::global`]
+/// gives the grasp arm), as in [`OracleRun`].
+pub struct OracleSession<'a> {
+    map: Cow<'a, OracleMap>,
     bandit: Box<dyn Bandit>,
     run_seed: u64,
+    /// The region arm of the Prior column (the object's [`OracleObject::prior_arm`]).
+    prior_arm: usize,
+    training: Count,
 }
 
-impl OraclePicks<'_> {
+/// One training pull of an [`OracleSession`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct OraclePull {
+    /// Pulls before this one (0 for the first).
+    pub index: u32,
+    /// The region arm pulled.
+    pub arm: usize,
+    pub success: bool,
+    /// The decision, if this pull ended the search.
+    pub decision: Option<Outcome>,
+}
+
+impl<'a> OracleSession<'a> {
+    /// `bandit` searches `map`'s region (a prior of one entry per region arm); draws come from `run_seed`.
+    fn new(map: Cow<'a, OracleMap>, bandit: Box<dyn Bandit>, run_seed: u64, prior_arm: usize) -> OracleSession<'a> {
+        OracleSession { map, bandit, run_seed, prior_arm, training: Count::default() }
+    }
+
+    /// The session with its own copy of the map, free of the bench it came from.
+    pub fn into_owned(self) -> OracleSession<'static> {
+        let OracleSession { map, bandit, run_seed, prior_arm, training } = self;
+        OracleSession { map: Cow::Owned(map.into_owned()), bandit, run_seed, prior_arm, training }
+    }
+
     /// Pick `n` of region arm `arm` in `stream`: a success with the map's rate, from its own uniform number
     /// (keyed by the grasp arm id, so that maps of any region draw alike).
     fn draw(&self, stream: u64, arm: usize, n: u32) -> bool {
@@ -382,9 +415,51 @@ impl OraclePicks<'_> {
         let u = bits as f64 * (1.0 / (1u64 << 53) as f64);
         u < self.map.rate(arm)
     }
+
+    /// One training pull: the arm the algorithm names, drawn from the map; `None` once it has decided.
+    pub fn step(&mut self) -> Result<Option<OraclePull>, BanditError> {
+        let Some(arm) = self.bandit.next_arm() else { return Ok(None) };
+        let n = self.bandit.tally().posteriors()[arm].pulls();
+        let success = self.draw(STREAM_TRAINING, arm, n);
+        self.bandit.observe(arm, success)?;
+        let index = self.training.picks;
+        self.training.record(success);
+        Ok(Some(OraclePull { index, arm, success, decision: self.bandit.decision() }))
+    }
+
+    /// The rest of the protocol from where training stands: the Prior check, training to the decision, and
+    /// the Marginal check ([`run_protocol`]), with the learned arm's true rate.
+    pub fn finish(&mut self) -> Result<OracleRun, BanditError> {
+        let protocol = run_protocol(self, self.prior_arm)?;
+        Ok(OracleRun { protocol, learned_rate: self.map.rate(self.map.region.global(protocol.learned_arm())) })
+    }
+
+    /// The algorithm, with its per-arm evidence and verdicts (by region arm).
+    pub fn bandit(&self) -> &dyn Bandit {
+        self.bandit.as_ref()
+    }
+
+    pub fn map(&self) -> &OracleMap {
+        &self.map
+    }
+
+    /// The region arm of the Prior column.
+    pub fn prior_arm(&self) -> usize {
+        self.prior_arm
+    }
+
+    /// Training picks so far.
+    pub fn training(&self) -> Count {
+        self.training
+    }
+
+    /// How training ended, once it has.
+    pub fn decision(&self) -> Option<Outcome> {
+        self.bandit.decision()
+    }
 }
 
-impl PickSource for OraclePicks<'_> {
+impl PickSource for OracleSession<'_> {
     type Error = BanditError;
 
     fn check(&mut self, arm: usize, picks: u32) -> Result<Count, BanditError> {
@@ -396,16 +471,10 @@ impl PickSource for OraclePicks<'_> {
     }
 
     fn train(&mut self) -> Result<(Outcome, Count), BanditError> {
-        let mut training = Count::default();
-        while let Some(arm) = self.bandit.next_arm() {
-            let n = self.bandit.tally().posteriors()[arm].pulls();
-            let success = self.draw(STREAM_TRAINING, arm, n);
-            self.bandit.observe(arm, success)?;
-            training.record(success);
-        }
+        while self.step()?.is_some() {}
         // The Bandit protocol: next_arm is None exactly when a decision exists.
         let decision = self.bandit.decision().ok_or(BanditError::Stalled)?;
-        Ok((decision, training))
+        Ok((decision, self.training))
     }
 }
 
@@ -463,16 +532,30 @@ impl OracleBench {
 
     /// Run `run` of algorithm number `algorithm` (of the config's list) on object number `object`.
     pub fn run(&self, object: usize, algorithm: usize, run: u32) -> Result<OracleRun, OracleBanditError> {
+        Ok(self.session(object, self.config.algorithms[algorithm], run)?.finish()?)
+    }
+
+    /// Run `run` of `algorithm` (in the config's list or not) on object number `object`, before its first
+    /// pull: [`OracleBench::run`] is this session finished.
+    pub fn session(
+        &self,
+        object: usize,
+        algorithm: Algorithm,
+        run: u32,
+    ) -> Result<OracleSession<'_>, OracleBanditError> {
         let o = &self.objects[object];
         let run_seed = derive_seed(self.config.seed, STREAM_RUN, u64::from(run));
         let (params, prior, grid) = (&self.config.params, &o.region_prior, o.map.region.grid);
-        let bandit: Box<dyn Bandit> = match self.config.algorithms[algorithm] {
+        let bandit: Box<dyn Bandit> = match algorithm {
             Algorithm::NeighbourPcb => Box::new(NeighbourPcb::with_kernel(params, prior, grid, self.kernels[object])?),
             a => a.start(params, prior, derive_seed(run_seed, STREAM_BANDIT, 0))?,
         };
-        let mut picks = OraclePicks { map: &o.map, bandit, run_seed };
-        let protocol = run_protocol(&mut picks, o.prior_arm)?;
-        Ok(OracleRun { protocol, learned_rate: o.map.rate(o.map.region.global(protocol.learned_arm())) })
+        Ok(OracleSession::new(Cow::Borrowed(&o.map), bandit, run_seed, o.prior_arm))
+    }
+
+    /// The object number of catalog id `id`, if the bench has its map.
+    pub fn object_index(&self, id: &str) -> Option<usize> {
+        self.objects.iter().position(|o| o.map.object == id)
     }
 
     /// Every run of one algorithm on one object, in run order.
@@ -698,10 +781,9 @@ mod tests {
     #[test]
     fn draws_follow_the_rate_and_are_common_to_all_algorithms() {
         let m = map(&[(0, 0.0), (1, 1.0), (2, 0.3), (3, 0.0)]);
-        let picks = |seed| OraclePicks {
-            map: &m,
-            bandit: Algorithm::Pcb.start(&Params::PAPER, &[0.5; 4], 0).unwrap(),
-            run_seed: seed,
+        let picks = |seed| {
+            let bandit = Algorithm::Pcb.start(&Params::PAPER, &[0.5; 4], 0).unwrap();
+            OracleSession::new(Cow::Borrowed(&m), bandit, seed, 0)
         };
         let mut p = picks(7);
         assert_eq!(p.check(0, 10).unwrap().successes, 0);
