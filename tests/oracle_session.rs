@@ -5,6 +5,7 @@
 use grasp_bandit::bandit::Algorithm;
 use grasp_bandit::evaluation::oracle_bandit::{OracleBanditConfig, OracleBench, OracleMap, OracleMapJson, OraclePull};
 use grasp_bandit::trial::Count;
+use wasm_bindgen_test::wasm_bindgen_test;
 
 fn map(text: &str) -> OracleMap {
     OracleMap::from_json(&serde_json::from_str::<OracleMapJson>(text).unwrap()).unwrap()
@@ -18,7 +19,7 @@ fn bench() -> OracleBench {
     OracleBench::new(maps, config).unwrap()
 }
 
-#[test]
+#[wasm_bindgen_test(unsupported = test)]
 fn a_stepped_run_is_the_benchmark_s_run_however_it_is_finished() {
     let bench = bench();
     let ruler = bench.object_index("ruler").unwrap();
@@ -40,8 +41,7 @@ fn a_stepped_run_is_the_benchmark_s_run_however_it_is_finished() {
             let successes = pulls.iter().filter(|p| p.success).count() as u32;
             assert_eq!(s.training(), Count { successes, picks: pulls.len() as u32 });
             // The bandit's evidence is the pulls'.
-            let posteriors = s.bandit().tally().posteriors();
-            for arm in 0..s.bandit().arm_count() {
+            for (arm, posterior) in s.bandit().tally().posteriors().iter().enumerate() {
                 let (ok, bad) = pulls.iter().filter(|p| p.arm == arm).fold((0, 0), |(ok, bad), p| {
                     if p.success {
                         (ok + 1, bad)
@@ -49,7 +49,7 @@ fn a_stepped_run_is_the_benchmark_s_run_however_it_is_finished() {
                         (ok, bad + 1)
                     }
                 });
-                assert_eq!((posteriors[arm].successes, posteriors[arm].failures), (ok, bad), "arm {arm}");
+                assert_eq!((posterior.successes, posterior.failures), (ok, bad), "arm {arm}");
             }
             assert_eq!(s.finish().unwrap(), expected, "{algorithm} run {run}, stepped to the end");
             assert_eq!(expected.protocol.training, s.training());
@@ -64,7 +64,7 @@ fn a_stepped_run_is_the_benchmark_s_run_however_it_is_finished() {
     }
 }
 
-#[test]
+#[wasm_bindgen_test(unsupported = test)]
 fn runs_differ_and_paired_algorithms_share_their_draws() {
     let bench = bench();
     let ruler = bench.object_index("ruler").unwrap();

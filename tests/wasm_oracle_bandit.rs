@@ -1,10 +1,16 @@
-//! The oracle bandit in wasm: the JS entry point gives the core's report for the same request, and bad
-//! input throws a JS `Error` (the module keeps working).
+//! The oracle bandit in wasm: the JS entry point gives the core's report for the same request, the stepped
+//! JS session the core's session (in grasp arm ids), `oracleMap` the core's map, and bad input throws a JS
+//! `Error` (the module keeps working).
 #![cfg(target_arch = "wasm32")]
 
 use grasp_bandit::bandit::Algorithm;
-use grasp_bandit::evaluation::oracle_bandit::{self, OracleBanditConfig, OracleBanditReport, OracleBanditRequest};
-use grasp_bandit::wasm::oracle::oracle_bandit as js_oracle_bandit;
+use grasp_bandit::evaluation::oracle_bandit::{
+    self, OracleBanditConfig, OracleBanditReport, OracleBanditRequest, OracleBench, OracleMap,
+};
+use grasp_bandit::grasp::ARM_COUNT;
+use grasp_bandit::wasm::oracle::{
+    oracle_bandit as js_oracle_bandit, oracle_map, JsOracleBench, OracleMapInfo, OraclePullEvent, OracleRunResult,
+};
 use tsify::Tsify;
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::wasm_bindgen_test;
@@ -51,4 +57,75 @@ fn bad_requests_throw_and_the_module_still_works() {
     let bad_runs = request(&["ruler", "triangle-block"], 1);
     assert!(message(js_oracle_bandit(bad_runs.into_ts().unwrap(), None).err().unwrap()).contains("runs = 1"));
     assert!(js_oracle_bandit(request(&["ruler", "triangle-block"], 2).into_ts().unwrap(), None).is_ok());
+}
+
+fn core_bench(r: &OracleBanditRequest) -> OracleBench {
+    let maps = r.maps.iter().map(|m| OracleMap::from_json(m).unwrap()).collect();
+    OracleBench::new(maps, r.config.clone()).unwrap()
+}
+
+#[wasm_bindgen_test]
+fn the_js_session_is_the_core_s_session_in_grasp_arm_ids() {
+    let r = request(&["ruler", "triangle-block"], 2);
+    let core = core_bench(&r);
+    let js = JsOracleBench::new(r.clone().into_ts().unwrap()).unwrap();
+    assert_eq!(js.objects(), ["triangle-block", "ruler"], "catalog order");
+    let ruler = core.object_index("ruler").unwrap();
+    let region = core.objects()[ruler].map.region();
+    for (a, &algorithm) in r.config.algorithms.iter().enumerate() {
+        for run in 0..2 {
+            let mut mine = core.session(ruler, algorithm, run).unwrap();
+            let mut theirs = js.session("ruler".into(), algorithm.name().into(), run.into()).unwrap();
+            assert_eq!(theirs.algorithm(), algorithm.name());
+            assert_eq!(theirs.prior_arm(), region.global(mine.prior_arm()));
+            loop {
+                let event: Option<OraclePullEvent> = theirs.step().unwrap().map(|e| e.to_rust().unwrap());
+                let Some(p) = mine.step().unwrap() else {
+                    assert_eq!(event, None);
+                    break;
+                };
+                let e = event.expect("the JS session pulls as long as the core's");
+                assert_eq!((e.index, e.arm, e.success), (p.index, region.global(p.arm), p.success));
+                assert_eq!(e.decision.map(|d| d.arm), p.decision.map(|d| region.global(d.arm)));
+            }
+            let s = theirs.successes();
+            assert_eq!(s.len(), ARM_COUNT);
+            for local in 0..region.grid.arm_count() {
+                let posterior = mine.bandit().tally().posteriors()[local];
+                assert_eq!(s[region.global(local)], posterior.successes);
+                assert_eq!(theirs.failures()[region.global(local)], posterior.failures);
+            }
+            let result: OracleRunResult = theirs.finish().unwrap().to_rust().unwrap();
+            let expected = core.run(ruler, a, run).unwrap();
+            assert_eq!(result.learned_rate, expected.learned_rate);
+            assert_eq!(result.decision.arm, region.global(expected.protocol.decision.arm));
+            assert_eq!(result.prior_arm, region.global(expected.protocol.prior_arm));
+            assert_eq!(
+                (result.prior, result.training, result.marginal),
+                (expected.protocol.prior, expected.protocol.training, expected.protocol.marginal)
+            );
+        }
+    }
+}
+
+#[wasm_bindgen_test]
+fn oracle_map_lays_the_core_s_map_out_by_grasp_arm() {
+    let r = request(&["ruler"], 2);
+    let core = OracleMap::from_json(&r.maps[0]).unwrap();
+    let info: OracleMapInfo = oracle_map(r.maps[0].clone().into_ts().unwrap()).unwrap().to_rust().unwrap();
+    assert_eq!((info.object.as_str(), info.arms, info.rates.len()), ("ruler", 900, ARM_COUNT));
+    assert_eq!((info.best_arm, info.best_rate), core.best());
+    assert!((0..ARM_COUNT).all(|a| info.rates[a] == core.rate(a) && info.covered[a] == core.covers(a)));
+}
+
+#[wasm_bindgen_test]
+fn bad_sessions_throw() {
+    let js = JsOracleBench::new(request(&["ruler", "triangle-block"], 2).into_ts().unwrap()).unwrap();
+    let err = |object: &str, algorithm: &str, run: JsValue| {
+        message(js.session(object.into(), algorithm.into(), run).err().unwrap())
+    };
+    assert!(err("mug", "pcb", 0.into()).contains("has no map in this bench; its objects are triangle-block, ruler"));
+    assert!(err("ruler", "greedy", 0.into()).contains("greedy"));
+    assert!(err("ruler", "pcb", (-1).into()).contains("run"));
+    assert!(js.session("ruler".into(), "pcb".into(), 1.into()).is_ok());
 }

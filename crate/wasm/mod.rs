@@ -36,7 +36,7 @@ pub use defaults::{config_defaults, ConfigDefaults, ReplayDefaults};
 pub use grasp::{arm_to_grasp, grasp_to_arm, grid_info, ArmGrasp, GridInfo};
 pub use input::InputError;
 pub use scan::{scan, Scan};
-pub use session::{evaluate_object, LearningSession};
+pub use session::{evaluate_object, protocol_info, LearningSession, ProtocolInfo};
 pub use study::{default_study_config, run_study};
 pub use trial::{pick_many, pick_trial};
 

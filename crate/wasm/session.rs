@@ -10,6 +10,7 @@ use crate::evaluation::{self, ObjectResult};
 use crate::objects;
 use crate::session::{self, PickEvent, SessionConfig};
 use crate::trial::Count;
+use serde::{Deserialize, Serialize};
 use tsify::{Ts, Tsify};
 use wasm_bindgen::prelude::*;
 
@@ -131,4 +132,17 @@ pub fn evaluate_object(
     let config = session_config(&config)?;
     let object = objects::by_id(&config.object)?;
     Ok(evaluation::evaluate_object(&object, &config)?.into_ts()?)
+}
+
+/// Constants of the Table 1 protocol, so JS never writes them down.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, Tsify)]
+pub struct ProtocolInfo {
+    /// Picks at a fixed grasp for the Prior and Marginal columns (the paper's 10).
+    pub check_picks: u32,
+}
+
+/// The Table 1 protocol's constants: `{ check_picks: 10 }`.
+#[wasm_bindgen(js_name = protocolInfo)]
+pub fn protocol_info() -> Result<Ts<ProtocolInfo>, JsError> {
+    Ok(ProtocolInfo { check_picks: evaluation::CHECK_PICKS }.into_ts()?)
 }
