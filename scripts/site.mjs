@@ -1,12 +1,14 @@
 // Assembles the demo as a static folder that any static host serves as it is (a GitHub Pages branch, an S3
-// bucket, `python3 -m http.server`): the page (web/index.html, style.css, src/), the wasm package (pkg/) and
-// the parts of three.js the page imports, at the same relative paths as under web/serve.mjs.
+// bucket, `python3 -m http.server`): the page (web/index.html, style.css, src/), the wasm package (pkg/), the
+// parts of three.js the page imports, and the oracle maps (data/oracle/) with their list
+// (data/oracle-maps.json, web/oracle-index.mjs), at the same relative paths as under web/serve.mjs.
 // Usage: node scripts/site.mjs [--out web/dist]   (after scripts/build-pkg.sh and `npm ci` in web/;
 // `make site` does all three).
 
 import { cpSync, existsSync, mkdirSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
 import { dirname, join, relative, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { oracleIndex } from '../web/oracle-index.mjs';
 
 const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 const WEB = join(ROOT, 'web');
@@ -57,6 +59,16 @@ mkdirSync(join(OUT, 'pkg'));
 for (const f of readdirSync(PKG)) if (/\.(js|mjs|wasm|d\.ts|json)$/.test(f)) cpSync(join(PKG, f), join(OUT, 'pkg', f));
 for (const file of needed) cpSync(file, join(OUT, relative(WEB, file)));
 cpSync(join(THREE, 'LICENSE'), join(OUT, 'node_modules', 'three', 'LICENSE'));
+const ORACLE = join(ROOT, 'data', 'oracle');
+let index;
+try {
+  index = oracleIndex(ORACLE);
+} catch (e) {
+  fail(`the oracle maps cannot be listed: ${e.message}`);
+}
+mkdirSync(join(OUT, 'data', 'oracle'), { recursive: true });
+for (const { file } of index.maps) cpSync(join(ORACLE, file), join(OUT, 'data', 'oracle', file));
+writeFileSync(join(OUT, 'data', 'oracle-maps.json'), JSON.stringify(index));
 // GitHub Pages runs Jekyll by default, which would drop folders it does not know; this turns it off.
 writeFileSync(join(OUT, '.nojekyll'), '');
-console.log(`site written to ${relative(process.cwd(), OUT) || '.'}: ${needed.size} three.js files; serve the folder as it is`);
+console.log(`site written to ${relative(process.cwd(), OUT) || '.'}: ${needed.size} three.js files, ${index.maps.length} oracle maps; serve the folder as it is`);

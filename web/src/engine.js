@@ -16,7 +16,9 @@ const PKG_URL = new URL('../pkg/grasp_bandit.js', import.meta.url).href;
 let wasm = null;
 
 /**
- * Loads and instantiates the wasm module. Returns its version and the grid (see `grid()`).
+ * Loads and instantiates the wasm module. Returns its version, the grid (see `grid()`), the Table 1
+ * protocol's constants (`protocolInfo()`: {check_picks}) and the oracle bandit's default config
+ * (`defaultOracleBanditConfig()`).
  */
 export async function load() {
   try {
@@ -30,7 +32,7 @@ export async function load() {
   } catch (e) {
     throw new Error(`The WebAssembly module failed to start (${e.message}). Rebuild it with \`make demo\` and reload.`);
   }
-  return { version: wasm.version(), grid: grid() };
+  return { version: wasm.version(), grid: grid(), protocol: wasm.protocolInfo(), oracle: wasm.defaultOracleBanditConfig() };
 }
 
 /**
@@ -140,24 +142,9 @@ export class Learning {
     };
   }
 
-  /**
-   * Per-arm state from the core: S, F (Uint32Array), policy (Uint8Array: 0 continue, 1 accept, 2 reject),
-   * score (the algorithm's own selection score) and mean (the posterior mean), both Float64Array.
-   */
+  /** Per-arm state from the core (see armStates). */
   state() {
-    const decisions = this.session.decisions();
-    const policy = new Uint8Array(decisions.length);
-    for (let i = 0; i < decisions.length; i++) policy[i] = POLICY_CODES[decisions[i]] ?? 0;
-    const [successes, pulls] = this.session.training();
-    return {
-      S: this.session.successes(),
-      F: this.session.failures(),
-      policy,
-      score: this.session.scores(),
-      mean: this.session.posteriorMeans(),
-      pulls,
-      successes,
-    };
+    return armStates(this.session);
   }
 
   /**
@@ -173,6 +160,27 @@ export class Learning {
   free() {
     this.session.free();
   }
+}
+
+/**
+ * Per-arm state of a core session (LearningSession or OracleSession, both by grasp arm id): S, F
+ * (Uint32Array), policy (Uint8Array: 0 continue, 1 accept, 2 reject), score (the algorithm's own selection
+ * score) and mean (the posterior mean), both Float64Array; pulls and successes so far.
+ */
+function armStates(session) {
+  const decisions = session.decisions();
+  const policy = new Uint8Array(decisions.length);
+  for (let i = 0; i < decisions.length; i++) policy[i] = POLICY_CODES[decisions[i]] ?? 0;
+  const [successes, pulls] = session.training();
+  return {
+    S: session.successes(),
+    F: session.failures(),
+    policy,
+    score: session.scores(),
+    mean: session.posteriorMeans(),
+    pulls,
+    successes,
+  };
 }
 
 /**
@@ -215,4 +223,85 @@ export function policyTable(params, maxCount) {
 export function study({ runs, seed, family }, onProgress) {
   const config = { ...wasm.defaultStudyConfig(), runs: Number(runs), seed: Number(seed), family };
   return wasm.runStudy(config, onProgress);
+}
+
+// ---------------------------------------------------------------- oracle bandit
+
+/**
+ * An oracle map file (data/oracle/*.json, parsed) checked by the core and laid out by grasp arm id:
+ * {object, rates (Float64Array), covered (Uint8Array, 1 where the map measured the arm), arms, best_arm,
+ * best_rate}.
+ */
+export function truthMap(file) {
+  const m = wasm.oracleMap(file);
+  return { ...m, rates: Float64Array.from(m.rates), covered: Uint8Array.from(m.covered, Number) };
+}
+
+/**
+ * The oracle bandit's benchmark (`oracleBandit`): every algorithm of `request.config` through the Table 1
+ * protocol on the maps of `request.maps`. `onProgress(done, total)` after each algorithm on each object.
+ */
+export function oracleBandit(request, onProgress) {
+  return wasm.oracleBandit(request, onProgress);
+}
+
+/**
+ * The objects of an oracle bandit request, scanned once (the core's `OracleBench`), from which `lane()`
+ * opens runs to step.
+ */
+export class OracleBench {
+  constructor(request) {
+    this.bench = new wasm.OracleBench(request);
+  }
+
+  /** Run `run` of `algorithm` on `object`, stepped by the returned OracleLane. */
+  lane(object, algorithm, run) {
+    return new OracleLane(this.bench.session(object, algorithm, run));
+  }
+
+  free() {
+    this.bench.free();
+  }
+}
+
+/** One run of the oracle bandit (the core's `OracleSession`), a training pull per `step()`. */
+export class OracleLane {
+  constructor(session) {
+    this.session = session;
+    this.algorithm = session.algorithm;
+    /** The Prior column's arm. */
+    this.priorArm = session.priorArm;
+    this.done = this.session.decision() ?? null;
+  }
+
+  /** The prior the algorithm searches from (the bench's scan), by grasp arm. */
+  prior() {
+    return this.session.prior();
+  }
+
+  /** One pull: {pull (from 1), arm, success, decision}; null once the algorithm has decided. */
+  step() {
+    if (this.done) return null;
+    const e = this.session.step();
+    this.done = this.session.decision() ?? null;
+    if (!e) return null;
+    return { pull: e.index + 1, arm: e.arm, success: e.success, decision: e.decision ?? null };
+  }
+
+  /** Per-arm state from the core (see armStates). */
+  state() {
+    return armStates(this.session);
+  }
+
+  /**
+   * The Table 1 protocol of this run, once decided: {prior_arm, decision, block, prior, training, marginal,
+   * learned_rate} (counts as [successes, picks]).
+   */
+  result() {
+    return this.session.finish();
+  }
+
+  free() {
+    this.session.free();
+  }
 }

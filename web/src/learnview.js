@@ -1,6 +1,7 @@
 // The learning view: draws one learning session's state (state.js `learningState`) into the page's panels:
-// the perception stages, the arm-state map, the training curve, the log, the result and the check. It reads
-// the state it is given and keeps nothing but its drawing surfaces.
+// the perception stages, the arm-state map, the truth map (the object's oracle map, once revealed), the
+// training curve, the log, the result and the check. It reads the state it is given and keeps nothing but
+// its drawing surfaces.
 
 import * as views from './views.js';
 import { training } from './state.js';
@@ -16,8 +17,10 @@ export class LearnView {
       scan: $('cv-scan'), scanCount: $('scan-count'), parzen: $('cv-parzen'), model: $('cv-model'), prior: $('cv-prior'),
       curve: $('cv-picks'), log: $('log').querySelector('tbody'), summary: $('session-info'), hover: $('arm-hover'),
       resultPanel: $('result-panel'), resultCard: $('result-card'), checkCard: $('check-card'),
+      truthBody: $('truth-body'), truthInfo: $('truth-info'), truthHover: $('truth-hover'),
     };
     this.arms = new ArmMap($('cv-arms'), grid);
+    this.truthMap = new ArmMap($('cv-truth'), grid);
   }
 
   /** Everything of session `s` (a new session, or the view shown again). */
@@ -74,6 +77,41 @@ export class LearnView {
   check(s) {
     this.el.checkCard.replaceChildren(...views.checkCard(s.check));
     this.el.checkCard.dataset.done = s.check?.prior ? '1' : '';
+  }
+
+  /**
+   * The truth panel of session `s` (null before the first scan) on catalog object `object`: the object's
+   * oracle map once revealed (`oracle`: state.js `oracle`), with the prior's favourite arm outlined blue,
+   * the latest arm black, the decided one green and every tried arm dotted; or why there is none. The
+   * panel's `data-state` says which (`none`, `hidden`, `loading`, `shown`, `error`; read by the e2e test).
+   */
+  truth(s, oracle, object, objects) {
+    const { el } = this;
+    const truth = object && oracle.maps[object.id];
+    const has = !!object && !!oracle.index?.some((m) => m.object === object.id);
+    const state = !has ? 'none' : !oracle.revealed ? 'hidden' : !truth ? 'loading' : truth.error ? 'error' : !s ? 'loading' : 'shown';
+    el.truthBody.hidden = state !== 'shown';
+    el.truthBody.parentElement.dataset.state = state;
+    if (state === 'none') el.truthInfo.textContent = object ? views.noMapText(object, oracle, objects) : '';
+    else if (state === 'hidden') el.truthInfo.textContent = 'Where does this object really get picked up? Guess from the prior and the picks, then reveal the true success rate of every grasp.';
+    else if (state === 'loading') el.truthInfo.textContent = 'Loading the oracle map…';
+    else if (state === 'error') el.truthInfo.textContent = `The oracle map could not be read: ${truth.error}`;
+    if (state !== 'shown') return;
+    const tried = [];
+    for (let arm = 0; arm < this.grid.armCount; arm++) if (s.arms.S[arm] + s.arms.F[arm] > 0) tried.push(arm);
+    this.truthMap.drawTruth(truth, {
+      marks: [[s.scan.bestArm, '#1f6feb'], [s.latest, '#111'], [s.decision?.arm, '#0a6', 3]],
+      dots: tried,
+    });
+    this.truthMap.canvas.dataset.learnedArm = s.decision ? String(s.decision.arm) : '';
+    el.truthInfo.replaceChildren(...views.truthSummary(truth, s, this.grid));
+  }
+
+  /** Describes the arm under CSS pixel (x, y) of the truth map. */
+  truthHover(s, truth, x, y) {
+    const arm = this.truthMap.armAt(x, y);
+    if (arm == null || !truth || truth.error) this.el.truthHover.innerHTML = '&nbsp;';
+    else this.el.truthHover.textContent = views.truthArmDescription(arm, truth, s, this.grid);
   }
 
   /** Describes the arm under CSS pixel (x, y) of the arm-state map. */

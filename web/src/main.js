@@ -4,22 +4,26 @@
 
 import { createPool, poolSize } from './pool.js';
 import { Grid } from './grid.js';
-import { createState, learningState, recordPick, training, controls } from './state.js';
+import { createState, learningState, recordPick, training, controls, hasMap, raceState, recordRaceStep, raceOver } from './state.js';
 import * as views from './views.js';
 import { LearnView } from './learnview.js';
+import { OracleView } from './oracleview.js';
 import { renderStudy } from './study.js';
 import { priorVsMarginal, checkArms } from './check.js';
 
 const $ = (id) => document.getElementById(id);
-/** Check picks per arm: Table 1's protocol. */
-const CHECK_PICKS = 10;
 /** The workers' key for the page's learning session. */
 const LIVE = 'live';
 
 const state = createState();
 const pool = createPool(poolSize());
-/** The views that need the core's grid or three.js, made once at start-up: the 3D view and the learning view. */
-const surfaces = { scene: null, learn: null };
+/** The race's worker: it keeps the race's sessions (worker 1, or worker 0 in a pool of one). */
+const raceWorker = pool.at(1);
+/**
+ * The views that need the core's grid or three.js, made once at start-up: the 3D view, the learning view
+ * and the oracle view (race and comparison).
+ */
+const surfaces = { scene: null, learn: null, oracle: null };
 // Read by the end-to-end tests (tests/e2e/): progress counters, the load timing, the animation's frame rate,
 // the last check's Table 1 row, and the state itself.
 const demo = (window.__demo = { ready: false, picks: 0, sessions: 0, workers: pool.size, state });
@@ -29,8 +33,18 @@ const ui = {
   objectGrid: $('object-grid'),
   objectInfo: $('object-info'),
   phase: $('phase'),
-  buttons: { pick: $('btn-pick'), run: $('btn-run'), reset: $('btn-reset'), check: $('btn-check'), study: $('btn-study') },
+  buttons: {
+    pick: $('btn-pick'), run: $('btn-run'), reset: $('btn-reset'), check: $('btn-check'), study: $('btn-study'),
+    reveal: $('btn-reveal'), raceStart: $('btn-race-start'), raceStep: $('btn-race-step'), raceRun: $('btn-race-run'),
+    compare: $('btn-compare'),
+  },
 };
+
+/**
+ * Algorithm id -> short name ("PCB" of "PCB (prior confidence bound)"), from the learning view's algorithm
+ * list (the page's one list of them).
+ */
+const algorithmNames = () => Object.fromEntries([...$('algorithm').options].map((o) => [o.value, o.textContent.replace(/\s*\(.*\)$/, '')]));
 
 /** Every control's enabled state and label, from the state: called after every change of it. */
 const refresh = () => views.applyControls(ui.buttons, controls(state));
@@ -91,10 +105,19 @@ async function start() {
   }
   mark('wasm');
   const grid = new Grid(core.grid);
-  state.core = { version: core.version, grid };
+  state.core = { version: core.version, grid, protocol: core.protocol, oracle: core.oracle };
   surfaces.learn = new LearnView(grid);
+  surfaces.oracle = new OracleView(grid, algorithmNames());
   scene.setWorkspace(grid);
   views.showGrid(document, grid);
+  views.showProtocol(document, core.protocol);
+  // The race offers the learning view's algorithms; the comparison's runs and seed start at the core's defaults.
+  for (const [id, value] of [['race-a', 'pcb'], ['race-b', 'neighbour-pcb']]) {
+    $(id).replaceChildren(...[...$('algorithm').options].map((o) => new Option(o.textContent, o.value)));
+    $(id).value = value;
+  }
+  $('cmp-runs').value = String(core.oracle.runs);
+  $('oracle-seed').value = String(core.oracle.seed);
   demo.fps = () => scene.measuredFps();
   demo.animating = () => !!scene.animating;
   demo.softwareGl = !!scene.software;
@@ -105,7 +128,10 @@ async function start() {
   mark('catalog');
   setStatus(`Core ${core.version} ready.`);
   refresh();
+  // The list of oracle maps is fetched while the first object is scanned.
+  const maps = loadMapIndex();
   await serial(() => chooseObject(state.objects.find((o) => o.id === 'ruler') || state.objects[0]));
+  await maps;
   mark('firstScan');
   demo.tti_ms = performance.now() - t0;
   demo.ttiFromNavigation_ms = performance.now();
@@ -128,7 +154,11 @@ async function chooseObject(o) {
   views.markChosen(ui.objectGrid, o.id);
   ui.objectInfo.textContent = views.objectSummary(o);
   surfaces.scene.setObject(o);
+  if (hasMap(state, o.id)) $('race-object').value = o.id;
+  refresh();
   await openSession();
+  if (state.oracle.revealed) await fetchTruth(o.id);
+  drawTruth();
 }
 
 /**
@@ -159,6 +189,7 @@ async function openSession() {
     state.session = learningState(config, await pool.session('open', { key: LIVE, config }));
     surfaces.scene.clearPicks();
     surfaces.learn.session(state.session);
+    drawTruth();
     setStatus(`${state.object.name}: ${state.session.scan.readingCount} IR readings. Ready to pick.`);
     demo.sessions += 1;
   }, { failure: 'Could not start a session' });
@@ -202,11 +233,12 @@ function takePick(r) {
 async function runCheck() {
   const s = state.session;
   if (s?.decision?.arm == null) return;
-  s.check = { running: true, picks: CHECK_PICKS };
+  const picks = state.core.protocol.check_picks;
+  s.check = { running: true, picks };
   surfaces.learn.check(s);
   const t0 = performance.now();
   await sessionTask('check', async () => {
-    const r = await priorVsMarginal(pool, { config: s.config, priorArm: s.scan.bestArm, decidedArm: s.decision.arm, picks: CHECK_PICKS });
+    const r = await priorVsMarginal(pool, { config: s.config, priorArm: s.scan.bestArm, decidedArm: s.decision.arm, picks });
     s.check = { ...r, ms: performance.now() - t0 };
     // For the e2e test, which compares the page's Table 1 row with the core's evaluateObject.
     const { picks, successes } = training(s);
@@ -234,8 +266,143 @@ function redrawLearning() {
   drawProgressSoon();
 }
 
-/** While picks arrive, the arm map and the chart are drawn once per frame at most. */
-const drawProgressSoon = onNextFrame(() => { if (state.session) surfaces.learn.progress(state.session); });
+/** While picks arrive, the arm map, the truth map and the chart are drawn once per frame at most. */
+const drawProgressSoon = onNextFrame(() => {
+  if (state.session) surfaces.learn.progress(state.session);
+  drawTruth();
+});
+
+// ---------------------------------------------------------------- the truth (oracle maps)
+
+/** Asks the worker which objects have oracle maps; the truth panel, the race's objects and the notes follow. */
+async function loadMapIndex() {
+  try {
+    state.oracle.index = await pool.session('oracleIndex');
+  } catch (e) {
+    state.oracle.error = e.message;
+    state.oracle.index = [];
+  }
+  $('maps-note').textContent = views.mapsNote(state.oracle.index, state.objects);
+  $('race-object').replaceChildren(...views.mapOptions(state.oracle.index, state.objects));
+  if (state.object && hasMap(state, state.object.id)) $('race-object').value = state.object.id;
+  refresh();
+  drawTruth();
+}
+
+/** The oracle map of `id` from the worker, once (state.oracle.maps). */
+async function fetchTruth(id) {
+  if (!hasMap(state, id) || state.oracle.maps[id]) return;
+  try {
+    state.oracle.maps[id] = await pool.session('truth', { object: id });
+  } catch (e) {
+    state.oracle.maps[id] = { error: e.message };
+  }
+}
+
+async function toggleTruth() {
+  state.oracle.revealed = !state.oracle.revealed;
+  refresh();
+  drawTruth();
+  if (state.oracle.revealed && state.object) await fetchTruth(state.object.id);
+  drawTruth();
+}
+
+const drawTruth = () => surfaces.learn?.truth(state.session, state.oracle, state.object, state.objects);
+
+// ---------------------------------------------------------------- race on the oracle bandit
+
+/** The oracle bandit config of the race and the comparison: the core's default with the page's seed. */
+const oracleConfig = (extra) => ({ ...state.core.oracle, seed: Number($('oracle-seed').value), ...extra });
+
+/** Opens a race with the controls' object, algorithms and run (the worker scans every map's object once). */
+async function startRace() {
+  const args = { config: oracleConfig({ algorithms: [$('race-a').value, $('race-b').value] }), object: $('race-object').value, run: Number($('race-run').value) };
+  state.race = { task: 'open', lanes: [] };
+  refresh();
+  $('race-info').textContent = 'Scanning the objects with maps…';
+  try {
+    await fetchTruth(args.object);
+    const truth = state.oracle.maps[args.object];
+    if (truth.error) throw new Error(truth.error);
+    state.race = raceState(args, await raceWorker('raceOpen', args));
+    const name = state.objects.find((o) => o.id === args.object)?.name ?? args.object;
+    $('race-info').textContent = `${name}, run ${args.run} of seed ${args.config.seed}: both algorithms start from the prior of its scan.`;
+    demo.races = (demo.races ?? 0) + 1;
+  } catch (e) {
+    state.race = null;
+    $('race-info').textContent = `Could not start the race: ${e.message}`;
+  }
+  refresh();
+  drawOracle();
+}
+
+/** One pull of each lane that has not decided. */
+async function stepRace(race) {
+  recordRaceStep(race, await raceWorker('raceStep'));
+  drawOracleSoon();
+}
+
+async function raceTask(name, fn) {
+  const race = state.race;
+  race.task = name;
+  refresh();
+  try {
+    await fn(race);
+  } catch (e) {
+    $('race-info').textContent = `Race failed: ${e.message}`;
+  }
+  race.task = null;
+  refresh();
+  drawOracleSoon();
+}
+
+/** Pulls until both lanes have decided (or Stop), at the pace the control sets. */
+const runRace = () => raceTask('run', async (race) => {
+  while (race.task === 'run' && state.race === race && !raceOver(race)) {
+    await stepRace(race);
+    const pause = Number($('race-pace').value);
+    if (pause > 0) await new Promise((r) => setTimeout(r, pause));
+  }
+});
+
+// ---------------------------------------------------------------- comparison on the oracle bandit
+
+async function runCompare() {
+  state.compare.running = true;
+  refresh();
+  const config = oracleConfig({ runs: Number($('cmp-runs').value) });
+  const prog = $('cmp-progress');
+  $('cmp-status').textContent = 'Running…';
+  const t0 = performance.now();
+  try {
+    state.compare.report = await pool.run('compare', { config }, ({ fraction, partial, partialRuns }) => {
+      prog.value = fraction;
+      if (partial) {
+        state.compare.report = partial;
+        drawOracle();
+        $('cmp-status').textContent = `First ${partialRuns} runs per object drawn; running…`;
+      }
+    });
+    prog.value = 1;
+    $('cmp-status').textContent = `${config.runs} runs per object in ${((performance.now() - t0) / 1000).toFixed(1)} s.`;
+    demo.compared = (demo.compared ?? 0) + 1;
+  } catch (e) {
+    $('cmp-status').textContent = `Comparison failed: ${e.message}`;
+  }
+  state.compare.running = false;
+  refresh();
+  drawOracle();
+}
+
+/** The oracle view's race and comparison, if the view is shown (hidden canvases have no size). */
+function drawOracle() {
+  if ($('view-oracle').hidden || !surfaces.oracle) return;
+  const race = state.race;
+  if (race?.lanes.length) surfaces.oracle.race(race, state.oracle.maps[race.object]);
+  surfaces.oracle.compare(state.compare.report, state.objects);
+}
+
+const drawOracleSoon = onNextFrame(drawOracle);
 
 // Hover with a mouse, tap on a phone.
 function onArmPointer(ev) {
@@ -310,7 +477,7 @@ for (const b of document.querySelectorAll('nav button')) {
   b.addEventListener('click', () => {
     for (const x of document.querySelectorAll('nav button')) x.setAttribute('aria-selected', String(x === b));
     for (const v of document.querySelectorAll('section.view')) v.hidden = v.dataset.view !== b.dataset.view;
-    if (b.dataset.view === 'learn') { surfaces.scene?.resize(); redrawLearning(); } else drawStudy();
+    if (b.dataset.view === 'learn') { surfaces.scene?.resize(); redrawLearning(); } else if (b.dataset.view === 'oracle') drawOracle(); else drawStudy();
   });
 }
 ui.buttons.pick.addEventListener('click', () => serial(pickOnce));
@@ -319,12 +486,30 @@ ui.buttons.run.addEventListener('click', () => (state.task === 'run' ? pool.sess
 ui.buttons.reset.addEventListener('click', () => serial(openSession));
 ui.buttons.check.addEventListener('click', () => serial(runCheck));
 ui.buttons.study.addEventListener('click', runStudy);
+ui.buttons.reveal.addEventListener('click', toggleTruth);
+ui.buttons.raceStart.addEventListener('click', startRace);
+ui.buttons.raceStep.addEventListener('click', () => raceTask('step', stepRace));
+// While the race runs this button stops it (between two pulls).
+ui.buttons.raceRun.addEventListener('click', () => { if (state.race.task === 'run') state.race.task = 'stop'; else runRace(); });
+ui.buttons.compare.addEventListener('click', runCompare);
 $('speed').addEventListener('change', () => { if (surfaces.scene) surfaces.scene.speed = Number($('speed').value); });
 for (const id of ['algorithm', 'seed', 'p-k', 'p-accept', 'p-reject', 'p-epsilon', 'p-max']) {
   $(id).addEventListener('change', () => { if (state.task !== 'run') serial(openSession); });
 }
 $('cv-arms').addEventListener('pointermove', onArmPointer);
 $('cv-arms').addEventListener('pointerdown', onArmPointer);
-window.addEventListener('resize', debounce(() => { redrawLearning(); drawStudy(); }, 100));
+for (const ev of ['pointermove', 'pointerdown']) {
+  $('cv-truth').addEventListener(ev, (e) => {
+    const r = e.currentTarget.getBoundingClientRect();
+    surfaces.learn?.truthHover(state.session, state.object && state.oracle.maps[state.object.id], e.clientX - r.left, e.clientY - r.top);
+  });
+  $('cv-race-truth').addEventListener(ev, (e) => {
+    const truth = state.race?.object && state.oracle.maps[state.race.object];
+    if (!truth || truth.error) return;
+    const r = e.currentTarget.getBoundingClientRect();
+    surfaces.oracle.hover(truth, e.clientX - r.left, e.clientY - r.top);
+  });
+}
+window.addEventListener('resize', debounce(() => { redrawLearning(); drawStudy(); drawOracle(); }, 100));
 
 start();

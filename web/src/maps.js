@@ -1,5 +1,6 @@
-// Canvas drawing of the 2D maps: perception stages and the arm-state map. Pure rendering of arrays the
-// core returned; y (away from the robot) is drawn upwards, so the maps read like the 3D view from above.
+// Canvas drawing of the 2D maps: perception stages, the arm-state map and the oracle (truth) map. Pure
+// rendering of arrays the core returned; y (away from the robot) is drawn upwards, so the maps read like the
+// 3D view from above.
 
 import { armState } from './state.js';
 
@@ -195,10 +196,9 @@ function fingerGlyph(ctx, cx, cy, closing_rad, r) {
 }
 
 /**
- * The arm-state map: one panel of grid.cells x grid.cells per orientation. Untried arms are grey, darker
- * for a higher prior; tried arms take the colour of their state with a lightness that shows the posterior
- * mean. The latest arm is outlined black, the decided one green. `armAt(x, y)` is the hit test of the last
- * drawing; the canvas's `data-counts` counts the arms in each state.
+ * A map of every arm: one panel of grid.cells x grid.cells per orientation, each arm where the core's mapping
+ * (grid.cell) puts it. `draw` shows the arm states of a session, `drawTruth` an oracle map; both may outline
+ * arms (`marks`) and dot them. `armAt(x, y)` is the hit test of the last drawing.
  */
 export class ArmMap {
   constructor(canvas, grid) {
@@ -207,8 +207,35 @@ export class ArmMap {
     this.layout = null;
   }
 
-  /** `arms`: the core's per-arm state ({S, F, policy, mean}); `prior` by arm id. */
-  draw(arms, prior, { latest = null, decided = null } = {}) {
+  /**
+   * The arm-state map: untried arms are grey, darker for a higher prior; tried arms take the colour of their
+   * state with a lightness that shows the posterior mean. The latest arm is outlined black, the decided one
+   * green; arms outside `covered` (where given: the oracle map's arms, by arm id) are hatched, never searched.
+   * `arms`: the core's per-arm state ({S, F, policy, mean}); `prior` by arm id. The canvas's `data-counts`
+   * counts the arms in each state.
+   */
+  draw(arms, prior, { latest = null, decided = null, covered = null } = {}) {
+    this.paint((arm) => (covered && !covered[arm] ? hatch(this.grid, arm) : armColour(armState(arm, arms), arms.mean[arm], prior[arm])), {
+      marks: [[latest, '#111'], [decided?.arm, '#0a6']],
+    });
+    const counts = { untried: 0, trying: 0, rejected: 0, accepted: 0 };
+    for (let arm = 0; arm < this.grid.armCount; arm++) counts[armState(arm, arms)] += 1;
+    this.canvas.dataset.counts = JSON.stringify(counts);
+  }
+
+  /**
+   * An oracle map (engine.js truthMap: `rates`, `covered` by arm id): each measured arm coloured by its true
+   * success rate on the ramp (0 dark, 1 bright), the others hatched. `marks`: [[arm, colour], ...] outlined;
+   * `dots`: arms marked with a small white dot (e.g. the arms a session tried). The canvas's `data-covered`
+   * counts the measured arms.
+   */
+  drawTruth({ rates, covered }, { marks = [], dots = [] } = {}) {
+    this.paint((arm) => (covered[arm] ? ramp(rates[arm]) : hatch(this.grid, arm)), { marks, dots });
+    this.canvas.dataset.covered = String(covered.reduce((n, c) => n + c, 0));
+  }
+
+  /** Draws the panels with colour `rgb(arm)` of every arm, then the outlines and dots. */
+  paint(rgb, { marks = [], dots = [] }) {
     const { canvas, grid } = this;
     // All panels in a row when there is room for cells of at least 7 px, else a square layout; the
     // height follows.
@@ -224,7 +251,7 @@ export class ArmMap {
     const panel = Math.floor(Math.min((w - gap * (cols - 1)) / cols, (h - labelH * rows - gap * (rows - 1)) / rows));
     const cs = panel / grid.cells;
     const origins = panelOrigins(grid.orientations, cols, panel, w, { gap, labelH, top: 14 });
-    const images = orientationImages(grid, (arm) => armColour(armState(arm, arms), arms.mean[arm], prior[arm]));
+    const images = orientationImages(grid, rgb);
     origins.forEach(([x0, y0], o) => {
       drawImage(ctx, images[o], x0, y0, panel);
       label(ctx, `closing ${grid.degrees(o)}°`, x0 + panel / 2, y0 - 3);
@@ -233,16 +260,23 @@ export class ArmMap {
       ctx.strokeRect(x0 - 0.5, y0 - 0.5, panel + 1, panel + 1);
     });
     this.layout = { origins, cs };
-    for (const [arm, colour] of [[latest, '#111'], [decided?.arm, '#0a6']]) {
+    for (const arm of dots) {
+      const [x, y] = this.cellOrigin(arm);
+      ctx.beginPath();
+      ctx.arc(x + cs / 2, y + cs / 2, Math.max(1.2, cs / 5), 0, Math.PI * 2);
+      ctx.fillStyle = '#fff';
+      ctx.fill();
+      ctx.strokeStyle = '#333';
+      ctx.lineWidth = 0.7;
+      ctx.stroke();
+    }
+    for (const [arm, colour, width = 2] of marks) {
       if (arm == null) continue;
       const [x, y] = this.cellOrigin(arm);
       ctx.strokeStyle = colour;
-      ctx.lineWidth = 2;
-      ctx.strokeRect(x - 1, y - 1, cs + 2, cs + 2);
+      ctx.lineWidth = width;
+      ctx.strokeRect(x - width / 2, y - width / 2, cs + width, cs + width);
     }
-    const counts = { untried: 0, trying: 0, rejected: 0, accepted: 0 };
-    for (let arm = 0; arm < grid.armCount; arm++) counts[armState(arm, arms)] += 1;
-    canvas.dataset.counts = JSON.stringify(counts);
   }
 
   /** Top-left corner, in CSS px, of `arm`'s cell in the last drawing. */
@@ -264,6 +298,13 @@ export class ArmMap {
     }
     return null;
   }
+}
+
+/** The grey checker of an arm no map measured (as the depth map's unobserved cells). */
+function hatch(grid, arm) {
+  const { ix, iy } = grid.cell(arm);
+  const c = (ix + iy) % 2 ? 200 : 225;
+  return [c, c, c];
 }
 
 const STATE_HUES = { trying: 38, rejected: 4, accepted: 140 };

@@ -1,15 +1,15 @@
 // The page's state, in one object: what the core has given (version, grid, catalog), the learning session
-// shown, what is running, and the study. Everything on the page is drawn from it, and every control's
-// enabled state and label is derived from it by `controls()`. Only main.js's actions change it; the views
-// (views.js, maps.js, chart.js, study.js, scene3d.js) read what they are given.
+// shown, what is running, the oracle maps (the truth), the race, the comparison and the study. Everything on
+// the page is drawn from it, and every control's enabled state and label is derived from it by
+// `controls()`. Only main.js's actions change it; the views (views.js, maps.js, chart.js, study.js,
+// compare.js, scene3d.js, learnview.js, oracleview.js) read what they are given.
 //
-// A new panel adds its own field here (e.g. a race of several sessions: `race: [learningState, ...]`), its
-// builders to views.js, and its controls to `controls()`.
+// A new panel adds its own field here, its builders to views.js, and its controls to `controls()`.
 
 /** The state of a page that has not loaded the core yet. */
 export function createState() {
   return {
-    /** The core once loaded: {version, grid: Grid}. */
+    /** The core once loaded: {version, grid: Grid, protocol: {check_picks}}. */
     core: null,
     /** Why the page cannot start (a sentence with the command that fixes it), once it knows. */
     loadError: null,
@@ -23,7 +23,81 @@ export function createState() {
     task: null,
     /** The study view: the core's last study document, and whether a study is running. */
     study: { doc: { results: [] }, running: false },
+    /**
+     * The oracle maps: `index` the objects that have one ([{object, file}]; null until the list has come),
+     * `error` why there is no list; `maps` the maps fetched so far by object id (the worker's `truth`
+     * answers: {rates, covered, best_arm, ...} or {error}); `revealed` whether the learning view shows the
+     * truth map.
+     */
+    oracle: { index: null, error: null, maps: {}, revealed: false },
+    /** The race (raceState), null before the first. */
+    race: null,
+    /** The comparison: the core's last oracle bandit report, whether one is running, its progress (0..1). */
+    compare: { report: null, running: false, progress: 0 },
   };
+}
+
+/** Whether catalog object `id` has an oracle map (false while the list of maps has not come). */
+export function hasMap(state, id) {
+  return !!state.oracle.index?.some((m) => m.object === id);
+}
+
+/**
+ * A race: `config` (the oracle bandit config both lanes run with), `object` (catalog id), `run`, and the
+ * worker's answer to `raceOpen` ({prior, priorArm, lanes}). `task`: null, 'step' or 'run'.
+ */
+export function raceState({ config, object, run }, { prior, priorArm, lanes }) {
+  return {
+    config,
+    object,
+    run,
+    /** The prior both lanes search from (the bench's scan), by grasp arm, and its best arm (Prior column). */
+    prior,
+    priorArm,
+    lanes: lanes.map((answer, i) => ({
+      algorithm: config.algorithms[i],
+      /** The core's per-arm state after the last pull (as a learning session's). */
+      arms: answer.state,
+      /** [picks, successes] after each pull, from none. */
+      curve: [[0, 0]],
+      latest: null,
+      decision: answer.decision,
+      /** The Table 1 protocol of the run, once decided (OracleLane.result()). */
+      result: answer.result,
+    })),
+    task: null,
+  };
+}
+
+/** Takes in the worker's answer to `raceStep`: one answer per lane. */
+export function recordRaceStep(race, answers) {
+  answers.forEach((a, i) => {
+    const lane = race.lanes[i];
+    lane.arms = a.state;
+    if (a.pull) {
+      lane.latest = a.pull.arm;
+      lane.curve.push([a.state.pulls, a.state.successes]);
+    }
+    lane.decision = a.decision;
+    lane.result = a.result;
+  });
+}
+
+/** Whether every lane of the race has decided. */
+export const raceOver = (race) => race.lanes.every((l) => l.decision);
+
+/**
+ * The race's winner once it is over: the lane whose learned grasp has the higher true success rate (the
+ * map's), on a tie the one that needed fewer training picks; null for a draw or while the race goes on.
+ */
+export function raceWinner(race) {
+  if (!raceOver(race)) return null;
+  const key = (l) => [l.result.learned_rate, -l.result.training[1]];
+  const [a, b] = race.lanes;
+  const [ka, kb] = [key(a), key(b)];
+  if (ka[0] !== kb[0]) return ka[0] > kb[0] ? a : b;
+  if (ka[1] !== kb[1]) return ka[1] > kb[1] ? a : b;
+  return null;
 }
 
 /**
@@ -77,10 +151,24 @@ export function armState(arm, { S, F, policy }) {
 
 /** Every control's enabled state (and label, where it changes) for `state`. */
 export function controls(state) {
-  const { session, task } = state;
+  const { session, task, race } = state;
   const learning = !!session && !session.decision;
   const running = task === 'run';
+  const maps = state.oracle.index?.length ?? 0;
+  const racing = race?.task === 'run';
+  // The race and the comparison share a worker where the pool is small: one at a time.
+  const raceOn = !!race && !raceOver(race) && !state.compare.running;
   return {
+    reveal: {
+      disabled: !state.object || !hasMap(state, state.object.id),
+      label: state.oracle.revealed ? 'Hide the truth' : 'Reveal the truth',
+    },
+    // The race needs two maps at least: Neighbour PCB's held-out kernel is fitted on the other objects'.
+    raceStart: { disabled: !state.core || maps < 2 || race?.task != null || state.compare.running },
+    raceStep: { disabled: !raceOn || race.task !== null },
+    // While a race runs this button stops it.
+    raceRun: { disabled: !raceOn || (race.task !== null && !racing), label: racing ? 'Stop' : 'Run the race' },
+    compare: { disabled: !state.core || maps < 2 || state.compare.running || race?.task != null },
     pick: { disabled: !learning || task !== null },
     // While a run goes on this button stops it.
     run: { disabled: !learning || (task !== null && !running), label: running ? 'Stop' : 'Run to decision' },

@@ -11,6 +11,7 @@ export const ALGORITHM_COLOURS = {
   hdoc: '#e8590c',
   thompson: '#2a9d4b',
   uniform: '#868e96',
+  'neighbour-pcb': '#0b7285',
 };
 const SHAPES = { 0: 'circle', 1: 'square', 5: 'triangle' };
 

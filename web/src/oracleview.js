@@ -1,0 +1,80 @@
+// The oracle view: draws the race (state.js raceState: two lanes on the oracle bandit, each with its arm-state
+// map, their training curves, the truth map with both learned grasps, the verdict) and the comparison (the
+// core's oracle bandit report as a chart and a table). It reads the state it is given and keeps nothing but
+// its drawing surfaces.
+
+import * as views from './views.js';
+import { raceOver, raceWinner } from './state.js';
+import { ArmMap } from './maps.js';
+import { chart } from './chart.js';
+import { renderComparison } from './compare.js';
+import { ALGORITHM_COLOURS } from './study.js';
+
+/** Outline colours on the race's truth map. */
+const WINNER = '#0a6', OTHER = '#e8590c', PRIOR = '#1f6feb';
+
+export class OracleView {
+  /** `grid`: the core's grid (grid.js); `names`: algorithm id -> label. The panels are the page's elements. */
+  constructor(grid, names, doc = document) {
+    const $ = (id) => doc.getElementById(id);
+    this.grid = grid;
+    this.names = names;
+    this.lanes = [0, 1].map((i) => ({ name: $(`lane${i}-name`), info: $(`lane${i}-info`), map: new ArmMap($(`cv-lane${i}`), grid) }));
+    this.truthMap = new ArmMap($('cv-race-truth'), grid);
+    this.el = {
+      curve: $('cv-race-curve'), verdict: $('race-verdict'), info: $('race-info'), hover: $('race-hover'),
+      compare: $('cv-compare'), table: $('cmp-table').querySelector('tbody'), compareInfo: $('cmp-info'),
+    };
+  }
+
+  /**
+   * Everything of race `race` with its object's truth map `truth` (the worker's `truth` answer). The
+   * verdict's `data-done` marks a finished race (read by the e2e test).
+   */
+  race(race, truth) {
+    race.lanes.forEach((lane, i) => {
+      const v = this.lanes[i];
+      v.name.textContent = this.names[lane.algorithm] ?? lane.algorithm;
+      v.name.style.color = ALGORITHM_COLOURS[lane.algorithm] || '';
+      v.info.textContent = views.laneSummary(lane);
+      v.map.draw(lane.arms, race.prior, { latest: lane.latest, decided: lane.decision, covered: truth.covered });
+    });
+    const winner = raceWinner(race);
+    // The winner's learned arm in green, the other's in orange, the prior's in blue; before the end, each
+    // lane's latest arm.
+    const marks = [[race.priorArm, PRIOR]];
+    for (const lane of race.lanes) {
+      const arm = lane.decision?.arm ?? lane.latest;
+      if (arm != null) marks.push([arm, raceOver(race) && lane === winner ? WINNER : OTHER, lane === winner ? 3 : 2]);
+    }
+    this.truthMap.drawTruth(truth, { marks });
+    this.truthMap.canvas.dataset.winnerArm = winner ? String(winner.decision.arm) : '';
+    const top = Math.max(3, ...race.lanes.map((l) => l.curve[l.curve.length - 1][1]));
+    chart(this.el.curve, {
+      x: [0, Math.max(5, ...race.lanes.map((l) => l.curve[l.curve.length - 1][0]))],
+      y: [0, top],
+      xLabel: 'training picks',
+      yLabel: 'successes',
+      integerX: true,
+      integerY: true,
+      lines: race.lanes.map((l) => ({ name: this.names[l.algorithm] ?? l.algorithm, colour: ALGORITHM_COLOURS[l.algorithm] || '#333', points: l.curve })),
+    });
+    const over = raceOver(race);
+    this.el.verdict.replaceChildren(...(over ? views.raceVerdict(race, winner, this.names) : []));
+    this.el.verdict.dataset.done = over ? '1' : '';
+  }
+
+  /** Describes the arm under CSS pixel (x, y) of the race's truth map. */
+  hover(truth, x, y) {
+    const arm = this.truthMap.armAt(x, y);
+    if (arm == null) this.el.hover.innerHTML = '&nbsp;';
+    else this.el.hover.textContent = views.truthArmDescription(arm, truth, null, this.grid);
+  }
+
+  /** The comparison's chart and table of `report` (null before the first), with `objects` the catalog. */
+  compare(report, objects) {
+    renderComparison(this.el.compare, report, this.names);
+    this.el.table.replaceChildren(...(report ? views.compareRows(report, this.names) : []));
+    if (report) this.el.compareInfo.textContent = views.compareNote(report, objects, this.names);
+  }
+}
