@@ -5,7 +5,7 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdirSync } from 'node:fs';
+import { mkdirSync, readFileSync, readdirSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { startServer, launchBrowser, openDemo, animationFps, ROOT } from './server.mjs';
@@ -17,12 +17,21 @@ mkdirSync(ART, { recursive: true });
 // A whole learning run simulates up to 50 rapier picks in wasm; give it room on a 2-core machine.
 const RUN_TIMEOUT_MS = Number(process.env.E2E_RUN_TIMEOUT_MS || 240000);
 
-let server, browser;
+let server, browser, core;
 const figures = {};
+
+/** The oracle map files (data/oracle/, parsed), by object id. */
+const ORACLE_DIR = join(ROOT, 'data', 'oracle');
+const oracleFiles = Object.fromEntries(readdirSync(ORACLE_DIR).filter((f) => f.endsWith('.json')).map((f) => {
+  const file = JSON.parse(readFileSync(join(ORACLE_DIR, f), 'utf8'));
+  return [file.object, file];
+}));
 
 before(async () => {
   server = await startServer();
   browser = await launchBrowser();
+  // The core itself, in Node: what the page's numbers must equal.
+  core = await import(pathToFileURL(join(PKG_DIR, 'node.mjs')).href);
 });
 
 after(async () => {
@@ -67,9 +76,11 @@ async function checkMatchesCore(page) {
   await page.click('#btn-check');
   await page.waitForSelector('#check-card[data-done="1"]', { timeout: RUN_TIMEOUT_MS });
   const ms = Date.now() - t0;
-  assert.match(await page.textContent('#check-card'), /Prior.*\d+ \/ 10.*Marginal.*\d+ \/ 10/s);
+  // The number of check picks is the core's (Table 1's), on the button and the card.
+  const n = core.protocolInfo().check_picks;
+  assert.match(await page.textContent('#btn-check'), new RegExp(`\\(${n} picks each\\)`));
+  assert.match(await page.textContent('#check-card'), new RegExp(`Prior.*\\d+ / ${n}.*Marginal.*\\d+ / ${n}`, 's'));
   const row = await page.evaluate(() => window.__demo.lastRow);
-  const core = await import(pathToFileURL(join(PKG_DIR, 'node.mjs')).href);
   const expected = core.evaluateObject(row.config);
   assert.deepEqual(row.decision, expected.decision, 'decision');
   assert.deepEqual(row.training, expected.training, 'training [successes, picks]');
@@ -258,6 +269,125 @@ test('run to a decision, then the Prior vs Marginal check', async () => {
   assert.deepEqual(errors, []);
 });
 
+test('the truth map shows the object\'s oracle map with the prior\'s and the learned grasp; objects without a map say so', async () => {
+  const { page, errors } = desktop;
+  // The ruler with seed 1, decided in the test above.
+  const decided = await page.evaluate(() => window.__demo.state.session.decision);
+  assert.ok(decided, 'a decided session');
+  assert.equal(await page.getAttribute('#truth-panel', 'data-state'), 'hidden', 'the truth waits to be revealed');
+  await page.click('#btn-reveal');
+  await page.waitForSelector('#truth-panel[data-state="shown"]', { timeout: 30000 });
+  assert.equal(await page.textContent('#btn-reveal'), 'Hide the truth');
+  const map = oracleFiles.ruler;
+  assert.equal(Number(await page.getAttribute('#cv-truth', 'data-covered')), Object.keys(map.rates).length, 'every measured arm drawn');
+  assert.equal(Number(await page.getAttribute('#cv-truth', 'data-learned-arm')), decided.arm, 'the learned arm is marked');
+  const prior = await page.evaluate(() => window.__demo.state.session.scan.bestArm);
+  const info = await page.textContent('#truth-info');
+  const pct = (arm) => `${Math.round(map.rates[String(arm)] * 100)} %`;
+  assert.match(info, new RegExp(`favourite grasp arm ${prior} \\(.*?\\): true success rate ${pct(prior)}`), info);
+  assert.match(info, new RegExp(`accepted arm ${decided.arm} \\(.*?\\): true success rate ${pct(decided.arm)}`), info);
+  figures.truth = { prior_arm: prior, prior_rate: map.rates[String(prior)], learned_arm: decided.arm, learned_rate: map.rates[String(decided.arm)] };
+  // Hovering the learned arm's cell gives the map's rate there.
+  const [x, y] = await page.evaluate((arm) => window.__demo.truthCellOrigin(arm), decided.arm);
+  await page.locator('#cv-truth').hover({ position: { x: x + 2, y: y + 2 } });
+  assert.match(await page.textContent('#truth-hover'), new RegExp(`^arm ${decided.arm}: .*true rate ${map.rates[String(decided.arm)].toFixed(2)}`));
+  await page.locator('#truth-panel').screenshot({ path: join(ART, 'learn-truth.png') });
+  await shot(page, 'learn-truth-page.png');
+  // An object without a map: the panel says so, the button cannot reveal anything, nothing breaks.
+  const withoutMap = (await page.evaluate(() => window.__demo.state.objects.map((o) => o.id))).find((id) => !oracleFiles[id]);
+  const before = await page.evaluate(() => window.__demo.sessions);
+  await page.click(`#object-grid button[data-id="${withoutMap}"]`);
+  await page.waitForFunction((n) => window.__demo.sessions > n, before, { timeout: 60000 });
+  assert.equal(await page.getAttribute('#truth-panel', 'data-state'), 'none');
+  assert.ok(await page.isDisabled('#btn-reveal'));
+  assert.match(await page.textContent('#truth-info'), /no oracle map of the .* yet.*Oracle maps exist for \d+ of the 30 objects/s);
+  assert.deepEqual(errors, []);
+});
+
+/**
+ * The core's run of `algorithm` on `object` with the race's config, pull by pull (the npm package's
+ * OracleBench over the same maps): [{pull, arm, success}] and its protocol result.
+ */
+function coreRace(config, object, algorithm, run) {
+  const bench = new core.OracleBench({ maps: Object.values(oracleFiles), config });
+  try {
+    const session = bench.session(object, algorithm, run);
+    const log = [];
+    for (let e; (e = session.step());) log.push({ pull: e.index + 1, arm: e.arm, success: e.success });
+    return { log, result: session.finish() };
+  } finally {
+    bench.free();
+  }
+}
+
+test('a race of two algorithms on the oracle bandit counts every pick and ends as the core\'s runs do', async () => {
+  const { page, errors } = desktop;
+  await page.click('#tab-oracle');
+  assert.match(await page.textContent('#maps-note'), new RegExp(`Oracle maps exist for ${Object.keys(oracleFiles).length} of the 30 objects`));
+  await page.selectOption('#race-object', 'ruler');
+  await page.selectOption('#race-a', 'pcb');
+  await page.selectOption('#race-b', 'neighbour-pcb');
+  await page.fill('#race-run', '3');
+  await page.selectOption('#race-pace', '0');
+  const t0 = Date.now();
+  await page.click('#btn-race-start');
+  await page.waitForFunction(() => window.__demo.races >= 1 && !document.getElementById('btn-race-step').disabled, null, { timeout: 60000 });
+  figures.race_open_ms = Date.now() - t0;
+  // Picks counted step by step: one pick each.
+  await page.click('#btn-race-step');
+  await page.waitForFunction(() => window.__demo.state.race.lanes.every((l) => l.log.length === 1) && !document.getElementById('btn-race-step').disabled, null, { timeout: 30000 });
+  // The lanes are drawn at the next frame.
+  await page.waitForFunction(() => [0, 1].every((i) => /^1 picks, [01] successes/.test(document.getElementById(`lane${i}-info`).textContent)), null, { timeout: 5000 });
+  await page.click('#btn-race-run');
+  await page.waitForSelector('#race-verdict[data-done="1"]', { timeout: 60000 });
+  const race = await page.evaluate(() => {
+    const r = window.__demo.state.race;
+    return { config: r.config, object: r.object, run: r.run, lanes: r.lanes.map((l) => ({ algorithm: l.algorithm, log: l.log, curve: l.curve, result: l.result })) };
+  });
+  // Every pull, the decision and the protocol's counts are the core's for the same seed and run.
+  for (const lane of race.lanes) {
+    const expected = coreRace(race.config, 'ruler', lane.algorithm, 3);
+    assert.deepEqual(lane.log, expected.log, `${lane.algorithm}: the pulls`);
+    assert.deepEqual(lane.result, expected.result, `${lane.algorithm}: the protocol's result`);
+    assert.equal(lane.curve.length, lane.log.length + 1, 'one point per pick');
+  }
+  const [a, b] = race.lanes.map((l) => l.result);
+  const winner = a.learned_rate !== b.learned_rate ? (a.learned_rate > b.learned_rate ? 0 : 1)
+    : a.training[1] !== b.training[1] ? (a.training[1] < b.training[1] ? 0 : 1) : null;
+  const verdict = await page.textContent('#race-verdict');
+  const names = { pcb: 'PCB', 'neighbour-pcb': 'Neighbour PCB' };
+  if (winner === null) assert.match(verdict, /A draw/);
+  else {
+    assert.match(verdict, new RegExp(`^${names[race.lanes[winner].algorithm]} wins`));
+    assert.equal(Number(await page.getAttribute('#cv-race-truth', 'data-winner-arm')), race.lanes[winner].result.decision.arm, 'the winner\'s grasp on the truth map');
+  }
+  figures.race = race.lanes.map((l) => ({ algorithm: l.algorithm, picks: l.result.training[1], arm: l.result.decision.arm, true_rate: l.result.learned_rate }));
+  figures.race_ms = Date.now() - t0;
+  await shot(page, 'race.png');
+  assert.deepEqual(errors, []);
+});
+
+test('the comparison over every object with a map is the core\'s oracleBandit report, drawn as a chart', async () => {
+  const { page, errors } = desktop;
+  await page.fill('#cmp-runs', '10');
+  const t0 = Date.now();
+  await page.click('#btn-compare');
+  await page.waitForFunction(() => window.__demo.compared >= 1, null, { timeout: RUN_TIMEOUT_MS });
+  figures.compare_10_runs_ms = Date.now() - t0;
+  assert.match(await page.textContent('#cmp-status'), /^10 runs per object in/);
+  const report = await page.evaluate(() => window.__demo.state.compare.report);
+  const expected = core.oracleBandit({ maps: Object.values(oracleFiles), config: { ...core.defaultOracleBanditConfig(), runs: 10 } });
+  assert.deepEqual(report, expected, 'the page\'s report is the core\'s');
+  assert.equal(report.objects.length, Object.keys(oracleFiles).length, 'every object with a map');
+  const n = report.algorithms.length;
+  assert.equal(Number(await page.getAttribute('#cv-compare', 'data-points')), n + 4, 'one point per algorithm and two reference lines');
+  assert.equal(await page.locator('#cmp-table tbody tr').count(), n);
+  figures.compare = report.algorithms.map((x) => ({ algorithm: x.algorithm, learned: +x.learned_rate.mean.toFixed(3), picks: +x.training_picks.mean.toFixed(1) }));
+  await shot(page, 'compare.png');
+  await page.click('#tab-learn');
+  assert.deepEqual(errors, []);
+});
+
 test('the check spread over a pool of workers gives the core\'s sequential Table 1 row', async () => {
   // A browser that reports 8 cores gets a pool of min(8 - 1, 4) = 4 workers, so the check's two arms run on two
   // workers at once (on a 2-core machine the page's own pool has one worker: the test above).
@@ -302,6 +432,10 @@ test('a phone-sized viewport (390 x 844) works', async () => {
   await page.click('#btn-pick');
   await page.waitForFunction(() => window.__demo.picks >= 1, null, { timeout: 60000 });
   assert.equal(await logRows(page), 1);
+  await page.click('#tab-oracle');
+  await shot(page, 'phone-oracle.png');
+  const overflowOracle = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+  assert.ok(overflowOracle <= 1, `oracle view is ${overflowOracle} px wider than the phone`);
   await page.click('#tab-study');
   await shot(page, 'phone-study.png');
   const overflowStudy = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);

@@ -6,12 +6,14 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { mkdtempSync, rmSync } from 'node:fs';
+import { mkdtempSync, readdirSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { serveFolder, launchBrowser, openDemo, ROOT } from './server.mjs';
 
 let browser, dir;
+/** The objects of data/oracle/'s maps, which the site must list and serve. */
+const MAPS = readdirSync(join(ROOT, 'data', 'oracle')).filter((f) => f.endsWith('.json')).length;
 
 before(async () => {
   dir = mkdtempSync(join(tmpdir(), 'grasp-bandit-site-'));
@@ -24,24 +26,29 @@ after(async () => {
   if (dir) rmSync(dir, { recursive: true, force: true });
 });
 
-/** Serves `folder` alone, opens the page, returns what openDemo saw and the status line. */
+/**
+ * Serves `folder` alone, opens the page, returns what openDemo saw, the status line and how many oracle maps
+ * the page found.
+ */
 async function visit(folder) {
   const server = await serveFolder(folder);
   try {
     const opened = await openDemo(browser, server.page);
     const status = await opened.page.textContent('#status');
+    const maps = await opened.page.evaluate(() => window.__demo.state?.oracle.index?.length);
     await opened.context.close();
-    return { ...opened, status };
+    return { ...opened, status, maps };
   } finally {
     await server.stop();
   }
 }
 
 test('the static site, served alone, becomes interactive with no errors and nothing fetched elsewhere', async () => {
-  const { loadError, errors, status } = await visit(dir);
+  const { loadError, errors, status, maps } = await visit(dir);
   assert.equal(loadError, undefined, `the site could not start: ${loadError}`);
   assert.deepEqual(errors, []);
   assert.match(status, /ready|IR readings/i);
+  assert.equal(maps, MAPS, 'the site lists every oracle map of data/oracle/');
 });
 
 test('the site also works from a sub-folder of a host (as a project page is served)', async () => {
@@ -52,6 +59,9 @@ test('the site also works from a sub-folder of a host (as a project page is serv
     try {
       const opened = await openDemo(browser, `${server.url}/grasp-bandit/`);
       assert.equal(opened.loadError, undefined, `the site could not start under a sub-path: ${opened.loadError}`);
+      // The oracle maps too are found relative to the page: the ruler's truth map loads.
+      await opened.page.click('#btn-reveal');
+      await opened.page.waitForSelector('#truth-panel[data-state="shown"]', { timeout: 30000 });
       assert.deepEqual(opened.errors, []);
       await opened.context.close();
     } finally {

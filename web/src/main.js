@@ -122,6 +122,7 @@ async function start() {
   demo.animating = () => !!scene.animating;
   demo.softwareGl = !!scene.software;
   demo.armCellOrigin = (arm) => surfaces.learn.arms.cellOrigin(arm);
+  demo.truthCellOrigin = (arm) => surfaces.learn.truthMap.cellOrigin(arm);
   $('version').textContent = `core ${core.version}`;
   state.objects = await pool.session('catalog');
   ui.objectGrid.replaceChildren(...views.objectButtons(state.objects, (o) => serial(() => chooseObject(o))));
@@ -233,12 +234,12 @@ function takePick(r) {
 async function runCheck() {
   const s = state.session;
   if (s?.decision?.arm == null) return;
-  const picks = state.core.protocol.check_picks;
-  s.check = { running: true, picks };
+  const checkPicks = state.core.protocol.check_picks;
+  s.check = { running: true, picks: checkPicks };
   surfaces.learn.check(s);
   const t0 = performance.now();
   await sessionTask('check', async () => {
-    const r = await priorVsMarginal(pool, { config: s.config, priorArm: s.scan.bestArm, decidedArm: s.decision.arm, picks });
+    const r = await priorVsMarginal(pool, { config: s.config, priorArm: s.scan.bestArm, decidedArm: s.decision.arm, picks: checkPicks });
     s.check = { ...r, ms: performance.now() - t0 };
     // For the e2e test, which compares the page's Table 1 row with the core's evaluateObject.
     const { picks, successes } = training(s);

@@ -58,6 +58,8 @@ export function raceState({ config, object, run }, { prior, priorArm, lanes }) {
       algorithm: config.algorithms[i],
       /** The core's per-arm state after the last pull (as a learning session's). */
       arms: answer.state,
+      /** Every pull, in order: {pull (from 1), arm, success}. */
+      log: [],
       /** [picks, successes] after each pull, from none. */
       curve: [[0, 0]],
       latest: null,
@@ -76,6 +78,7 @@ export function recordRaceStep(race, answers) {
     lane.arms = a.state;
     if (a.pull) {
       lane.latest = a.pull.arm;
+      lane.log.push({ pull: a.pull.pull, arm: a.pull.arm, success: a.pull.success });
       lane.curve.push([a.state.pulls, a.state.successes]);
     }
     lane.decision = a.decision;
