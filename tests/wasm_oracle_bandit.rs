@@ -3,7 +3,7 @@
 //! `Error` (the module keeps working).
 #![cfg(target_arch = "wasm32")]
 
-use grasp_bandit::bandit::Algorithm;
+use grasp_bandit::bandit::{Algorithm, Outcome};
 use grasp_bandit::evaluation::oracle_bandit::{
     self, OracleBanditConfig, OracleBanditReport, OracleBanditRequest, OracleBench, OracleMap,
 };
@@ -45,7 +45,7 @@ fn message(err: wasm_bindgen::JsError) -> String {
 fn the_js_entry_point_is_the_core() {
     let r = request(&["ruler", "triangle-block"], 3);
     let expected = oracle_bandit::oracle_bandit(&r, &mut |_, _| {}).unwrap();
-    let report: OracleBanditReport = js_oracle_bandit(r.into_ts().unwrap(), None).unwrap().to_rust().unwrap();
+    let report: OracleBanditReport = js_oracle_bandit(r.into_ts().unwrap().into(), None).unwrap().to_rust().unwrap();
     assert_eq!(report, expected);
     assert_eq!(report.algorithms[1].algorithm, Algorithm::NeighbourPcb);
 }
@@ -53,10 +53,12 @@ fn the_js_entry_point_is_the_core() {
 #[wasm_bindgen_test]
 fn bad_requests_throw_and_the_module_still_works() {
     let one = request(&["ruler"], 3);
-    assert!(message(js_oracle_bandit(one.into_ts().unwrap(), None).err().unwrap()).contains("at least two objects"));
+    assert!(
+        message(js_oracle_bandit(one.into_ts().unwrap().into(), None).err().unwrap()).contains("at least two objects")
+    );
     let bad_runs = request(&["ruler", "triangle-block"], 1);
-    assert!(message(js_oracle_bandit(bad_runs.into_ts().unwrap(), None).err().unwrap()).contains("runs = 1"));
-    assert!(js_oracle_bandit(request(&["ruler", "triangle-block"], 2).into_ts().unwrap(), None).is_ok());
+    assert!(message(js_oracle_bandit(bad_runs.into_ts().unwrap().into(), None).err().unwrap()).contains("runs = 1"));
+    assert!(js_oracle_bandit(request(&["ruler", "triangle-block"], 2).into_ts().unwrap().into(), None).is_ok());
 }
 
 fn core_bench(r: &OracleBanditRequest) -> OracleBench {
@@ -68,7 +70,7 @@ fn core_bench(r: &OracleBanditRequest) -> OracleBench {
 fn the_js_session_is_the_core_s_session_in_grasp_arm_ids() {
     let r = request(&["ruler", "triangle-block"], 2);
     let core = core_bench(&r);
-    let js = JsOracleBench::new(r.clone().into_ts().unwrap()).unwrap();
+    let js = JsOracleBench::new(r.clone().into_ts().unwrap().into()).unwrap();
     assert_eq!(js.objects(), ["triangle-block", "ruler"], "catalog order");
     let ruler = core.object_index("ruler").unwrap();
     let region = core.objects()[ruler].map.region();
@@ -98,12 +100,10 @@ fn the_js_session_is_the_core_s_session_in_grasp_arm_ids() {
             let result: OracleRunResult = theirs.finish().unwrap().to_rust().unwrap();
             let expected = core.run(ruler, a, run).unwrap();
             assert_eq!(result.learned_rate, expected.learned_rate);
-            assert_eq!(result.decision.arm, region.global(expected.protocol.decision.arm));
-            assert_eq!(result.prior_arm, region.global(expected.protocol.prior_arm));
-            assert_eq!(
-                (result.prior, result.training, result.marginal),
-                (expected.protocol.prior, expected.protocol.training, expected.protocol.marginal)
-            );
+            let (p, q) = (result, expected.protocol);
+            assert_eq!(p.decision, Outcome { arm: region.global(q.decision.arm), ..q.decision });
+            assert_eq!(p.prior_arm, region.global(q.prior_arm));
+            assert_eq!((p.block, p.prior, p.training, p.marginal), (q.block, q.prior, q.training, q.marginal));
         }
     }
 }
@@ -112,7 +112,7 @@ fn the_js_session_is_the_core_s_session_in_grasp_arm_ids() {
 fn oracle_map_lays_the_core_s_map_out_by_grasp_arm() {
     let r = request(&["ruler"], 2);
     let core = OracleMap::from_json(&r.maps[0]).unwrap();
-    let info: OracleMapInfo = oracle_map(r.maps[0].clone().into_ts().unwrap()).unwrap().to_rust().unwrap();
+    let info: OracleMapInfo = oracle_map(r.maps[0].clone().into_ts().unwrap().into()).unwrap().to_rust().unwrap();
     assert_eq!((info.object.as_str(), info.arms, info.rates.len()), ("ruler", 900, ARM_COUNT));
     assert_eq!((info.best_arm, info.best_rate), core.best());
     assert!((0..ARM_COUNT).all(|a| info.rates[a] == core.rate(a) && info.covered[a] == core.covers(a)));
@@ -120,7 +120,7 @@ fn oracle_map_lays_the_core_s_map_out_by_grasp_arm() {
 
 #[wasm_bindgen_test]
 fn bad_sessions_throw() {
-    let js = JsOracleBench::new(request(&["ruler", "triangle-block"], 2).into_ts().unwrap()).unwrap();
+    let js = JsOracleBench::new(request(&["ruler", "triangle-block"], 2).into_ts().unwrap().into()).unwrap();
     let err = |object: &str, algorithm: &str, run: JsValue| {
         message(js.session(object.into(), algorithm.into(), run).err().unwrap())
     };
@@ -128,4 +128,34 @@ fn bad_sessions_throw() {
     assert!(err("ruler", "greedy", 0.into()).contains("greedy"));
     assert!(err("ruler", "pcb", (-1).into()).contains("run"));
     assert!(js.session("ruler".into(), "pcb".into(), 1.into()).is_ok());
+}
+
+#[wasm_bindgen_test]
+fn bad_maps_throw_in_js_words() {
+    let bad = |value: JsValue| message(oracle_map(value).expect_err("a bad map throws"));
+    let parse = |text: &str| js_sys::JSON::parse(text).unwrap();
+    assert_eq!(bad(JsValue::from(42)), "map must be an object, got 42");
+    assert_eq!(bad(parse(r#"{"object": "ruler"}"#)), "map.rates must be given, got undefined");
+    assert_eq!(bad(parse(r#"{"object": 1, "rates": {}}"#)), "map.object must be a string, got 1");
+    assert_eq!(bad(parse(r#"{"object": "ruler", "rates": {"0": "x"}}"#)), r#"map.rates.0 must be a number, got "x""#);
+    assert!(bad(parse(r#"{"object": "ruler", "rates": {}}"#)).contains("it has no arms"));
+    assert!(bad(parse(r#"{"object": "ruler", "rates": {"0": 1.5}}"#)).contains("rate 1.5 of arm 0"));
+    assert!(bad(parse(r#"{"object": "ruler", "rates": {"9999": 0.5}}"#)).contains("arm 9999 is out of range"));
+    assert!(bad(parse(r#"{"object": "ruler", "rates": {"x": 0.5}}"#)).contains(r#"key "x" is not an arm id"#));
+    assert!(bad(parse(r#"{"object": "ruler", "rates": {"0": 0.5}}"#)).contains("do not fill the cells"));
+    // A file's other fields are ignored, and the module still works.
+    let file = parse(include_str!("../data/oracle/ruler.json"));
+    let info: OracleMapInfo = oracle_map(file).unwrap().to_rust().unwrap();
+    assert_eq!(info.object, "ruler");
+}
+
+#[wasm_bindgen_test]
+fn bad_bench_requests_throw_in_js_words() {
+    let bad = |text: &str| {
+        message(JsOracleBench::new(js_sys::JSON::parse(text).unwrap()).err().expect("a bad request throws"))
+    };
+    assert_eq!(bad("{}"), "request.maps must be given (it has no default), got undefined");
+    assert_eq!(bad(r#"{"maps": 3}"#), "request.maps must be an array, got 3");
+    assert_eq!(bad(r#"{"maps": [{"object": "ruler"}]}"#), "request.maps[0].rates must be given, got undefined");
+    assert!(bad(r#"{"maps": [], "config": {"seeds": 1}}"#).starts_with("request.config has no field \"seeds\""));
 }

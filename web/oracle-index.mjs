@@ -1,8 +1,8 @@
-// The list of oracle maps the page may load (Node, for web/serve.mjs and scripts/site.mjs): every map file in
-// a folder (data/oracle/: `<object>.json`, or `.json.gz` if the maps are stored compressed), with the object
-// each file says it is of. The list is made from the folder whenever it is served or the site is built, so it
-// cannot go stale when maps are added or regenerated; it is not kept in data/oracle/ itself, where the CLI
-// reads every .json file as a map.
+// The oracle maps of a folder (Node, for web/serve.mjs, scripts/site.mjs and the tests): every map file in it
+// (data/oracle/: `<object>.json`, or `.json.gz` if the maps are stored compressed), with the object each file
+// says it is of. The list is made from the folder whenever it is served or the site is built, so it cannot
+// go stale when maps are added or regenerated; it is not kept in data/oracle/ itself, where the CLI reads
+// every .json file as a map.
 
 import { readFileSync, readdirSync } from 'node:fs';
 import { join } from 'node:path';
@@ -10,6 +10,17 @@ import { gunzipSync } from 'node:zlib';
 
 /** File names the page and the site take as maps. */
 export const isMapFile = (name) => /\.json(\.gz)?$/.test(name);
+
+/** Map file `file` of `dir`, parsed (unpacked first if it is `.json.gz`). */
+export function readMap(dir, file) {
+  const bytes = readFileSync(join(dir, file));
+  const text = (file.endsWith('.gz') ? gunzipSync(bytes) : bytes).toString('utf8');
+  try {
+    return JSON.parse(text);
+  } catch (e) {
+    throw new Error(`${join(dir, file)} is not JSON: ${e.message}`);
+  }
+}
 
 /** `{maps: [{object, file}]}` of the map files in `dir`, sorted by file name; [] if `dir` does not exist. */
 export function oracleIndex(dir) {
@@ -22,16 +33,14 @@ export function oracleIndex(dir) {
   }
   return {
     maps: names.map((file) => {
-      const bytes = readFileSync(join(dir, file));
-      const text = (file.endsWith('.gz') ? gunzipSync(bytes) : bytes).toString('utf8');
-      let object;
-      try {
-        ({ object } = JSON.parse(text));
-      } catch (e) {
-        throw new Error(`${join(dir, file)} is not JSON: ${e.message}`);
-      }
+      const { object } = readMap(dir, file);
       if (typeof object !== 'string') throw new Error(`${join(dir, file)} has no "object" field naming its object`);
       return { object, file };
     }),
   };
+}
+
+/** Every map of `dir`, parsed, by object id (what the page can load from that folder). */
+export function readMaps(dir) {
+  return Object.fromEntries(oracleIndex(dir).maps.map(({ object, file }) => [object, readMap(dir, file)]));
 }

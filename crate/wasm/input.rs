@@ -187,18 +187,44 @@ pub(crate) fn config<T: Serialize + DeserializeOwned>(
     // can be laid over them field by field.
     let base = serde_wasm_bindgen::to_value(defaults).expect("config defaults are plain data");
     let merged = if omitted { base } else { overlay(name, &base, value)? };
-    serde_path_to_error::deserialize(serde_wasm_bindgen::Deserializer::from(merged.clone())).map_err(|e| {
+    deserialize(name, &merged)
+}
+
+/// A record named `name` with no defaults (every field `T` requires must be given), such as a parsed data
+/// file: fields `T` does not name are ignored unless `T` denies them, so a file may carry more than is read.
+pub(crate) fn record<T: DeserializeOwned>(name: &str, value: &JsValue) -> Result<T, InputError> {
+    if !is_record(value) {
+        return Err(InputError::invalid(name, "an object", value));
+    }
+    deserialize(name, value)
+}
+
+/// `value` read as `T` by serde, its errors in JS words: the field's path under `name`, what was expected,
+/// what was given.
+fn deserialize<T: DeserializeOwned>(name: &str, value: &JsValue) -> Result<T, InputError> {
+    serde_path_to_error::deserialize(serde_wasm_bindgen::Deserializer::from(value.clone())).map_err(|e| {
         let path = e.path().to_string();
         let at = if path == "." { name.to_owned() } else { format!("{name}.{path}") };
-        let got = value_at(&merged, e.path());
-        InputError::Invalid { name: at, expected: expected_in_js(&e.inner().to_string()), got: describe(&got) }
+        // serde_wasm_bindgen's messages read "Error: ...".
+        let full = e.inner().to_string();
+        let message = full.strip_prefix("Error: ").unwrap_or(&full);
+        // serde names a missing field at the record that lacks it.
+        if let Some(field) = message.strip_prefix("missing field `").and_then(|m| m.strip_suffix('`')) {
+            return InputError::Invalid {
+                name: format!("{at}.{field}"),
+                expected: "given".into(),
+                got: "undefined".into(),
+            };
+        }
+        let got = value_at(value, e.path());
+        InputError::Invalid { name: at, expected: expected_in_js(message), got: describe(&got) }
     })
 }
 
 /// `value` laid over the object `base`: every field of `value` that is not `undefined` replaces `base`'s,
-/// objects over objects recursively. A field must have the JS type of its default (a number, a string, true
-/// or false, an array, an object); what serde checks after this (whole numbers, names of enums, array
-/// items) comes with its own message.
+/// objects over objects recursively. A field must have the JS type of its default (a number, a string or an
+/// object in place of a string (an enum variant with data), true or false, an array, an object); what serde
+/// checks after this (whole numbers, names of enums, array items) comes with its own message.
 fn overlay(name: &str, base: &JsValue, value: &JsValue) -> Result<JsValue, InputError> {
     if !is_record(value) {
         return Err(InputError::invalid(name, "an object", value));
@@ -227,7 +253,8 @@ fn overlay(name: &str, base: &JsValue, value: &JsValue) -> Result<JsValue, Input
             let same_type = if default.as_f64().is_some() {
                 field.as_f64().is_some() || field.is_bigint()
             } else if default.is_string() {
-                field.is_string()
+                // An enum's default is its name; a variant with data is an object naming it (`{fixed: ...}`).
+                field.is_string() || is_record(&field)
             } else if default.as_bool().is_some() {
                 field.as_bool().is_some()
             } else if Array::is_array(&default) {

@@ -22,12 +22,13 @@ use wasm_bindgen::prelude::*;
 /// called after each algorithm has run on each object; if it throws, the run stops with that error.
 #[wasm_bindgen(js_name = oracleBandit)]
 pub fn oracle_bandit(
-    request: Ts<OracleBanditRequest>,
+    #[wasm_bindgen(unchecked_param_type = "PartialConfig<OracleBanditRequest> & Pick<OracleBanditRequest, \"maps\">")]
+    request: JsValue,
     #[wasm_bindgen(unchecked_param_type = "((done: number, total: number) => void) | undefined")] progress: Option<
         js_sys::Function,
     >,
 ) -> Result<Ts<OracleBanditReport>, JsError> {
-    let request = request.to_rust()?;
+    let request = request_of(&request)?;
     let mut thrown: Option<JsValue> = None;
     let report = oracle_bandit::oracle_bandit(&request, &mut |done, total| {
         if let (Some(f), None) = (&progress, &thrown) {
@@ -42,6 +43,13 @@ pub fn oracle_bandit(
         return Err(JsError::new(&format!("the progress callback threw: {message}")));
     }
     Ok(report.into_ts()?)
+}
+
+/// A request from JS: `maps` required (the parsed files, each read for its `object` and `rates`), `config`
+/// optional and any field of it left out taking the default's.
+fn request_of(value: &JsValue) -> Result<OracleBanditRequest, input::InputError> {
+    let defaults = OracleBanditRequest { maps: Vec::new(), config: OracleBanditConfig::default() };
+    input::config("request", value, &defaults, &["maps"])
 }
 
 /// The default configuration: PCB, Neighbour PCB, OCB, Thompson and HDoC, 200 runs per object, held-out
@@ -68,8 +76,10 @@ pub struct OracleMapInfo {
 /// `map` (a parsed `data/oracle/*.json` file: its `object` and `rates` are read, other fields ignored),
 /// checked as the oracle bandit checks it, laid out by grasp arm id.
 #[wasm_bindgen(js_name = oracleMap)]
-pub fn oracle_map(map: Ts<OracleMapJson>) -> Result<Ts<OracleMapInfo>, JsError> {
-    let map = OracleMap::from_json(&map.to_rust()?)?;
+pub fn oracle_map(
+    #[wasm_bindgen(unchecked_param_type = "OracleMapJson")] map: JsValue,
+) -> Result<Ts<OracleMapInfo>, JsError> {
+    let map = OracleMap::from_json(&input::record::<OracleMapJson>("map", &map)?)?;
     let (best_arm, best_rate) = map.best();
     let info = OracleMapInfo {
         object: map.object().to_owned(),
@@ -95,8 +105,13 @@ impl JsOracleBench {
     /// Scans the object of every map (`request.maps`) and fits the kernels of `request.config` (optional: the
     /// default config; its `algorithms` and `runs` are not used here).
     #[wasm_bindgen(constructor)]
-    pub fn new(request: Ts<OracleBanditRequest>) -> Result<JsOracleBench, JsError> {
-        let request = request.to_rust()?;
+    pub fn new(
+        #[wasm_bindgen(
+            unchecked_param_type = "PartialConfig<OracleBanditRequest> & Pick<OracleBanditRequest, \"maps\">"
+        )]
+        request: JsValue,
+    ) -> Result<JsOracleBench, JsError> {
+        let request = request_of(&request)?;
         let maps = request.maps.iter().map(OracleMap::from_json).collect::<Result<Vec<_>, _>>()?;
         Ok(JsOracleBench { inner: OracleBench::new(maps, request.config)? })
     }
@@ -140,7 +155,9 @@ pub struct OraclePullEvent {
     pub decision: Option<Outcome>,
 }
 
-/// The Table 1 protocol of a finished [`OracleSession`], in grasp arm ids: the run `oracleBandit` counts.
+/// The Table 1 protocol of a finished [`OracleSession`], in grasp arm ids: the run `oracleBandit` counts. The
+/// fields of [`crate::evaluation::ProtocolRun`] written out flat, as `evaluateObject`'s row is (a
+/// `#[serde(flatten)]` would make the record a JS `Map`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, Tsify)]
 pub struct OracleRunResult {
     pub prior_arm: usize,

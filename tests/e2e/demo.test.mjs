@@ -5,10 +5,12 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdirSync, readFileSync, readdirSync } from 'node:fs';
+import { copyFileSync, mkdirSync, mkdtempSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { startServer, launchBrowser, openDemo, animationFps, ROOT } from './server.mjs';
+import { oracleIndex, readMaps } from '../../web/oracle-index.mjs';
 
 const ART = join(ROOT, 'tests', 'e2e', 'artifacts');
 const PKG_DIR = process.env.E2E_PKG_DIR ? resolve(process.env.E2E_PKG_DIR) : join(ROOT, 'pkg');
@@ -20,12 +22,11 @@ const RUN_TIMEOUT_MS = Number(process.env.E2E_RUN_TIMEOUT_MS || 240000);
 let server, browser, core;
 const figures = {};
 
-/** The oracle map files (data/oracle/, parsed), by object id. */
+/** The oracle map files of data/oracle/ (whatever it holds, as web/serve.mjs lists them), parsed, by object id. */
 const ORACLE_DIR = join(ROOT, 'data', 'oracle');
-const oracleFiles = Object.fromEntries(readdirSync(ORACLE_DIR).filter((f) => f.endsWith('.json')).map((f) => {
-  const file = JSON.parse(readFileSync(join(ORACLE_DIR, f), 'utf8'));
-  return [file.object, file];
-}));
+const oracleFiles = readMaps(ORACLE_DIR);
+/** The object the page opens on (main.js); the truth and race tests use its map. */
+const FIRST_OBJECT = 'ruler';
 
 before(async () => {
   server = await startServer();
@@ -269,8 +270,9 @@ test('run to a decision, then the Prior vs Marginal check', async () => {
   assert.deepEqual(errors, []);
 });
 
-test('the truth map shows the object\'s oracle map with the prior\'s and the learned grasp; objects without a map say so', async () => {
+test('the truth map shows the object\'s oracle map with the prior\'s and the learned grasp', async () => {
   const { page, errors } = desktop;
+  assert.ok(oracleFiles[FIRST_OBJECT], `data/oracle/ holds a map of the ${FIRST_OBJECT}, the object the page opens on`);
   // The ruler with seed 1, decided in the test above.
   const decided = await page.evaluate(() => window.__demo.state.session.decision);
   assert.ok(decided, 'a decided session');
@@ -278,7 +280,7 @@ test('the truth map shows the object\'s oracle map with the prior\'s and the lea
   await page.click('#btn-reveal');
   await page.waitForSelector('#truth-panel[data-state="shown"]', { timeout: 30000 });
   assert.equal(await page.textContent('#btn-reveal'), 'Hide the truth');
-  const map = oracleFiles.ruler;
+  const map = oracleFiles[FIRST_OBJECT];
   assert.equal(Number(await page.getAttribute('#cv-truth', 'data-covered')), Object.keys(map.rates).length, 'every measured arm drawn');
   assert.equal(Number(await page.getAttribute('#cv-truth', 'data-learned-arm')), decided.arm, 'the learned arm is marked');
   const prior = await page.evaluate(() => window.__demo.state.session.scan.bestArm);
@@ -293,15 +295,48 @@ test('the truth map shows the object\'s oracle map with the prior\'s and the lea
   assert.match(await page.textContent('#truth-hover'), new RegExp(`^arm ${decided.arm}: .*true rate ${map.rates[String(decided.arm)].toFixed(2)}`));
   await page.locator('#truth-panel').screenshot({ path: join(ART, 'learn-truth.png') });
   await shot(page, 'learn-truth-page.png');
-  // An object without a map: the panel says so, the button cannot reveal anything, nothing breaks.
-  const withoutMap = (await page.evaluate(() => window.__demo.state.objects.map((o) => o.id))).find((id) => !oracleFiles[id]);
-  const before = await page.evaluate(() => window.__demo.sessions);
-  await page.click(`#object-grid button[data-id="${withoutMap}"]`);
-  await page.waitForFunction((n) => window.__demo.sessions > n, before, { timeout: 60000 });
-  assert.equal(await page.getAttribute('#truth-panel', 'data-state'), 'none');
-  assert.ok(await page.isDisabled('#btn-reveal'));
-  assert.match(await page.textContent('#truth-info'), /no oracle map of the .* yet.*Oracle maps exist for \d+ of the 30 objects/s);
   assert.deepEqual(errors, []);
+});
+
+test('with one map served, an object without one says so, the race and the comparison wait for two, and the map\'s object reveals it', async () => {
+  // A folder of one map, of an object other than the one the page opens on (none if data/oracle/ has no other).
+  const dir = mkdtempSync(join(tmpdir(), 'grasp-bandit-oracle-'));
+  const one = oracleIndex(ORACLE_DIR).maps.find((m) => m.object !== FIRST_OBJECT);
+  if (one) copyFileSync(join(ORACLE_DIR, one.file), join(dir, one.file));
+  const alone = await startServer({ oracleDir: dir });
+  const opened = await openDemo(browser, alone.page);
+  try {
+    const { page, errors } = opened;
+    assert.equal(opened.loadError, undefined);
+    const total = await page.evaluate(() => window.__demo.state.objects.length);
+    assert.equal(await page.evaluate(() => window.__demo.state.object.id), FIRST_OBJECT);
+    assert.equal(await page.getAttribute('#truth-panel', 'data-state'), 'none');
+    assert.ok(await page.isDisabled('#btn-reveal'));
+    const note = one ? mapsNotePattern(1, total) : /No oracle maps are served/;
+    const name = (await page.evaluate(() => window.__demo.state.object.name)).toLowerCase();
+    assert.match(await page.textContent('#truth-info'), new RegExp(`no oracle map of the ${name} yet.*${note.source}`, 's'));
+    await page.click('#tab-oracle');
+    assert.match(await page.textContent('#maps-note'), note);
+    // Neighbour PCB's held-out kernel is fitted on the other objects' maps: one map is not enough.
+    assert.ok(await page.isDisabled('#btn-race-start'));
+    assert.ok(await page.isDisabled('#btn-compare'));
+    assert.equal(await page.locator('#race-object option').count(), one ? 1 : 0);
+    await page.click('#tab-learn');
+    if (one) {
+      const before = await page.evaluate(() => window.__demo.sessions);
+      await page.click(`#object-grid button[data-id="${one.object}"]`);
+      await page.waitForFunction((n) => window.__demo.sessions > n, before, { timeout: 60000 });
+      assert.ok(!(await page.isDisabled('#btn-reveal')));
+      await page.click('#btn-reveal');
+      await page.waitForSelector('#truth-panel[data-state="shown"]', { timeout: 30000 });
+      assert.match(await page.textContent('#truth-info'), /favourite grasp arm \d+ .*true success rate \d+ %.*has not decided yet/s);
+    }
+    assert.deepEqual(errors, []);
+  } finally {
+    await opened.context.close();
+    await alone.stop();
+    rmSync(dir, { recursive: true, force: true });
+  }
 });
 
 /**
@@ -310,21 +345,28 @@ test('the truth map shows the object\'s oracle map with the prior\'s and the lea
  */
 function coreRace(config, object, algorithm, run) {
   const bench = new core.OracleBench({ maps: Object.values(oracleFiles), config });
+  const session = bench.session(object, algorithm, run);
   try {
-    const session = bench.session(object, algorithm, run);
     const log = [];
     for (let e; (e = session.step());) log.push({ pull: e.index + 1, arm: e.arm, success: e.success });
     return { log, result: session.finish() };
   } finally {
+    session.free();
     bench.free();
   }
 }
 
+/** What the page says of the maps it has (views.js mapsNote), as a pattern: `n` maps of `total` objects. */
+const mapsNotePattern = (n, total) =>
+  n === total ? new RegExp(`Every one of the ${total} objects has an oracle map`) : new RegExp(`Oracle maps exist for ${n} of the ${total} objects`);
+
 test('a race of two algorithms on the oracle bandit counts every pick and ends as the core\'s runs do', async () => {
   const { page, errors } = desktop;
   await page.click('#tab-oracle');
-  assert.match(await page.textContent('#maps-note'), new RegExp(`Oracle maps exist for ${Object.keys(oracleFiles).length} of the 30 objects`));
-  await page.selectOption('#race-object', 'ruler');
+  const total = await page.evaluate(() => window.__demo.state.objects.length);
+  assert.match(await page.textContent('#maps-note'), mapsNotePattern(Object.keys(oracleFiles).length, total));
+  assert.equal(await page.locator('#race-object option').count(), Object.keys(oracleFiles).length, 'every map\'s object can race');
+  await page.selectOption('#race-object', FIRST_OBJECT);
   await page.selectOption('#race-a', 'pcb');
   await page.selectOption('#race-b', 'neighbour-pcb');
   await page.fill('#race-run', '3');
@@ -346,7 +388,7 @@ test('a race of two algorithms on the oracle bandit counts every pick and ends a
   });
   // Every pull, the decision and the protocol's counts are the core's for the same seed and run.
   for (const lane of race.lanes) {
-    const expected = coreRace(race.config, 'ruler', lane.algorithm, 3);
+    const expected = coreRace(race.config, FIRST_OBJECT, lane.algorithm, 3);
     assert.deepEqual(lane.log, expected.log, `${lane.algorithm}: the pulls`);
     assert.deepEqual(lane.result, expected.result, `${lane.algorithm}: the protocol's result`);
     assert.equal(lane.curve.length, lane.log.length + 1, 'one point per pick');

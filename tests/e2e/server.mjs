@@ -1,6 +1,6 @@
 // Servers and a browser for the end-to-end tests, each on a free 127.0.0.1 port.
-// - startServer(): the project's own web/serve.mjs (so it is tested too); E2E_PKG_DIR serves /pkg/ from
-//   another folder (a wasm package built elsewhere).
+// - startServer({oracleDir}): the project's own web/serve.mjs (so it is tested too); E2E_PKG_DIR serves /pkg/
+//   from another folder (a wasm package built elsewhere), `oracleDir` the oracle maps from another folder.
 // - serveFolder(dir): a plain static server of one folder and nothing else, as a static host would serve it.
 // - launchBrowser(): Debian's Chromium through playwright-core (never a downloaded browser).
 // - animationFps(page): the demo's frame rate while a pick animates.
@@ -55,9 +55,10 @@ export async function waitFor(url, ms, alive = () => true) {
   throw new Error(`server at ${url} did not answer within ${ms} ms`);
 }
 
-/** web/serve.mjs on a free port. Returns {url, page, stop}. */
-export async function startServer() {
+/** web/serve.mjs on a free port (`oracleDir`: the folder it serves as data/oracle/). Returns {url, page, stop}. */
+export async function startServer({ oracleDir } = {}) {
   const pkgArgs = process.env.E2E_PKG_DIR ? ['--pkg', resolve(process.env.E2E_PKG_DIR)] : [];
+  if (oracleDir) pkgArgs.push('--oracle', resolve(oracleDir));
   const port = await freePort();
   const child = spawn(process.execPath, [join(ROOT, 'web', 'serve.mjs'), '--port', String(port), ...pkgArgs], {
     cwd: ROOT, stdio: ['ignore', 'pipe', 'pipe'],

@@ -6,14 +6,15 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { mkdtempSync, readdirSync, rmSync } from 'node:fs';
+import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { serveFolder, launchBrowser, openDemo, ROOT } from './server.mjs';
+import { oracleIndex } from '../../web/oracle-index.mjs';
 
 let browser, dir;
-/** The objects of data/oracle/'s maps, which the site must list and serve. */
-const MAPS = readdirSync(join(ROOT, 'data', 'oracle')).filter((f) => f.endsWith('.json')).length;
+/** How many maps data/oracle/ holds: the site must list and serve every one. */
+const MAPS = oracleIndex(join(ROOT, 'data', 'oracle')).maps.length;
 
 before(async () => {
   dir = mkdtempSync(join(tmpdir(), 'grasp-bandit-site-'));

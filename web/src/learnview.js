@@ -4,7 +4,7 @@
 // its drawing surfaces.
 
 import * as views from './views.js';
-import { training } from './state.js';
+import { training, listed } from './state.js';
 import { heatmap, scanView, priorMaps, ArmMap } from './maps.js';
 import { chart } from './chart.js';
 
@@ -88,7 +88,7 @@ export class LearnView {
   truth(s, oracle, object, objects) {
     const { el } = this;
     const truth = object && oracle.maps[object.id];
-    const has = !!object && !!oracle.index?.some((m) => m.object === object.id);
+    const has = !!object && listed(oracle.index, object.id);
     const state = !has ? 'none' : !oracle.revealed ? 'hidden' : !truth ? 'loading' : truth.error ? 'error' : !s ? 'loading' : 'shown';
     el.truthBody.hidden = state !== 'shown';
     el.truthBody.parentElement.dataset.state = state;

@@ -283,9 +283,7 @@ async function loadMapIndex() {
     state.oracle.error = e.message;
     state.oracle.index = [];
   }
-  $('maps-note').textContent = views.mapsNote(state.oracle.index, state.objects);
-  $('race-object').replaceChildren(...views.mapOptions(state.oracle.index, state.objects));
-  if (state.object && hasMap(state, state.object.id)) $('race-object').value = state.object.id;
+  surfaces.oracle.maps(state.oracle, state.objects, state.object?.id);
   refresh();
   drawTruth();
 }
@@ -318,21 +316,21 @@ const oracleConfig = (extra) => ({ ...state.core.oracle, seed: Number($('oracle-
 /** Opens a race with the controls' object, algorithms and run (the worker scans every map's object once). */
 async function startRace() {
   const args = { config: oracleConfig({ algorithms: [$('race-a').value, $('race-b').value] }), object: $('race-object').value, run: Number($('race-run').value) };
-  state.race = { task: 'open', lanes: [] };
+  state.race = null;
+  state.raceStatus = { opening: true, note: 'Scanning the objects with maps…' };
   refresh();
-  $('race-info').textContent = 'Scanning the objects with maps…';
   try {
+    drawOracle();
     await fetchTruth(args.object);
     const truth = state.oracle.maps[args.object];
     if (truth.error) throw new Error(truth.error);
     state.race = raceState(args, await raceWorker('raceOpen', args));
-    const name = state.objects.find((o) => o.id === args.object)?.name ?? args.object;
-    $('race-info').textContent = `${name}, run ${args.run} of seed ${args.config.seed}: both algorithms start from the prior of its scan.`;
+    state.raceStatus.note = views.raceNote(state.race, state.objects);
     demo.races = (demo.races ?? 0) + 1;
   } catch (e) {
-    state.race = null;
-    $('race-info').textContent = `Could not start the race: ${e.message}`;
+    state.raceStatus.note = `Could not start the race: ${e.message}`;
   }
+  state.raceStatus.opening = false;
   refresh();
   drawOracle();
 }
@@ -350,7 +348,7 @@ async function raceTask(name, fn) {
   try {
     await fn(race);
   } catch (e) {
-    $('race-info').textContent = `Race failed: ${e.message}`;
+    state.raceStatus.note = `Race failed: ${e.message}`;
   }
   race.task = null;
   refresh();
@@ -369,37 +367,40 @@ const runRace = () => raceTask('run', async (race) => {
 // ---------------------------------------------------------------- comparison on the oracle bandit
 
 async function runCompare() {
-  state.compare.running = true;
-  refresh();
   const config = oracleConfig({ runs: Number($('cmp-runs').value) });
-  const prog = $('cmp-progress');
-  $('cmp-status').textContent = 'Running…';
+  const cmp = state.compare;
+  Object.assign(cmp, { running: true, progress: 0, note: 'Running…' });
+  refresh();
   const t0 = performance.now();
   try {
-    state.compare.report = await pool.run('compare', { config }, ({ fraction, partial, partialRuns }) => {
-      prog.value = fraction;
+    drawOracle();
+    cmp.report = await pool.run('compare', { config }, ({ fraction, partial, partialRuns }) => {
+      cmp.progress = fraction;
       if (partial) {
-        state.compare.report = partial;
+        cmp.report = partial;
+        cmp.note = `First ${partialRuns} runs per object drawn; running…`;
         drawOracle();
-        $('cmp-status').textContent = `First ${partialRuns} runs per object drawn; running…`;
-      }
+      } else drawOracleStatus();
     });
-    prog.value = 1;
-    $('cmp-status').textContent = `${config.runs} runs per object in ${((performance.now() - t0) / 1000).toFixed(1)} s.`;
+    cmp.progress = 1;
+    cmp.note = `${config.runs} runs per object in ${((performance.now() - t0) / 1000).toFixed(1)} s.`;
     demo.compared = (demo.compared ?? 0) + 1;
   } catch (e) {
-    $('cmp-status').textContent = `Comparison failed: ${e.message}`;
+    cmp.note = `Comparison failed: ${e.message}`;
   }
-  state.compare.running = false;
+  cmp.running = false;
   refresh();
   drawOracle();
 }
 
-/** The oracle view's race and comparison, if the view is shown (hidden canvases have no size). */
+/** The oracle view's status lines (drawn even while the view is hidden: they are text only). */
+const drawOracleStatus = () => surfaces.oracle?.status(state);
+
+/** The oracle view: its status lines, and the race and the comparison if the view is shown (hidden canvases have no size). */
 function drawOracle() {
+  drawOracleStatus();
   if ($('view-oracle').hidden || !surfaces.oracle) return;
-  const race = state.race;
-  if (race?.lanes.length) surfaces.oracle.race(race, state.oracle.maps[race.object]);
+  if (state.race) surfaces.oracle.race(state.race, state.oracle.maps[state.race.object]);
   surfaces.oracle.compare(state.compare.report, state.objects);
 }
 
@@ -414,36 +415,44 @@ function onArmPointer(ev) {
 
 // ---------------------------------------------------------------- study view
 
+/** The study's status line and progress bar. */
+function drawStudyStatus() {
+  $('st-info').textContent = state.study.note;
+  $('st-progress').value = state.study.progress;
+}
+
+/** The study's status, and its chart and table if the view is shown. */
 function drawStudy() {
+  drawStudyStatus();
   if ($('view-study').hidden) return;
   renderStudy($('cv-study'), state.study.doc);
   $('st-table').querySelector('tbody').replaceChildren(...views.studyRows(state.study.doc));
 }
 
 async function runStudy() {
-  state.study.running = true;
-  refresh();
-  const prog = $('st-progress');
+  const st = state.study;
   const args = { runs: Number($('st-runs').value), seed: Number($('st-seed').value), family: $('st-family').value };
-  $('st-info').textContent = 'Running…';
+  Object.assign(st, { running: true, progress: 0, note: 'Running…' });
+  refresh();
   const t0 = performance.now();
   try {
-    state.study.doc = await pool.run('study', args, ({ done, total, partial, partialRuns }) => {
-      prog.value = total ? done / total : 0;
-      if (partial) {
-        state.study.doc = partial;
-        drawStudy();
-        $('st-info').textContent = `First ${partialRuns} runs drawn; running…`;
-      }
-    });
-    prog.value = 1;
     drawStudy();
-    $('st-info').textContent = `${args.runs} runs in ${((performance.now() - t0) / 1000).toFixed(1)} s.`;
+    st.doc = await pool.run('study', args, ({ done, total, partial, partialRuns }) => {
+      st.progress = total ? done / total : 0;
+      if (partial) {
+        st.doc = partial;
+        st.note = `First ${partialRuns} runs drawn; running…`;
+        drawStudy();
+      } else drawStudyStatus();
+    });
+    st.progress = 1;
+    st.note = `${args.runs} runs in ${((performance.now() - t0) / 1000).toFixed(1)} s.`;
   } catch (e) {
-    $('st-info').textContent = `Study failed: ${e.message}`;
+    st.note = `Study failed: ${e.message}`;
   }
-  state.study.running = false;
+  st.running = false;
   refresh();
+  drawStudy();
 }
 
 // ---------------------------------------------------------------- wiring

@@ -4,7 +4,7 @@
 // its drawing surfaces.
 
 import * as views from './views.js';
-import { raceOver, raceWinner } from './state.js';
+import { raceOver, raceWinner, listed } from './state.js';
 import { ArmMap } from './maps.js';
 import { chart } from './chart.js';
 import { renderComparison } from './compare.js';
@@ -24,7 +24,27 @@ export class OracleView {
     this.el = {
       curve: $('cv-race-curve'), verdict: $('race-verdict'), info: $('race-info'), hover: $('race-hover'),
       compare: $('cv-compare'), table: $('cmp-table').querySelector('tbody'), compareInfo: $('cmp-info'),
+      mapsNote: $('maps-note'), raceObject: $('race-object'), compareProgress: $('cmp-progress'), compareStatus: $('cmp-status'),
     };
+  }
+
+  /**
+   * Which objects have maps (`oracle`: state.js `oracle`, `objects`: the catalog): the note under the view's
+   * title and the race's object list, keeping the object chosen there if it is still listed, else `preferred`.
+   */
+  maps(oracle, objects, preferred) {
+    this.el.mapsNote.textContent = oracle.error ? `The oracle maps could not be listed: ${oracle.error}` : views.mapsNote(oracle.index, objects);
+    const select = this.el.raceObject;
+    const chosen = select.value;
+    select.replaceChildren(...views.mapOptions(oracle.index, objects));
+    for (const id of [chosen, preferred]) if (listed(oracle.index, id)) { select.value = id; break; }
+  }
+
+  /** The race's and the comparison's status lines and the comparison's progress bar (state.js). */
+  status({ raceStatus, compare }) {
+    this.el.info.textContent = raceStatus.note;
+    this.el.compareStatus.textContent = compare.note;
+    this.el.compareProgress.value = compare.progress;
   }
 
   /**

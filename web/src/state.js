@@ -21,8 +21,11 @@ export function createState() {
     session: null,
     /** What the page's session is doing: null (idle), 'scan', 'pick', 'run' or 'check'. */
     task: null,
-    /** The study view: the core's last study document, and whether a study is running. */
-    study: { doc: { results: [] }, running: false },
+    /**
+     * The study view: the core's last study document (or the partial one while it runs), whether a study is
+     * running, its progress (0..1) and the line under the button.
+     */
+    study: { doc: { results: [] }, running: false, progress: 0, note: '' },
     /**
      * The oracle maps: `index` the objects that have one ([{object, file}]; null until the list has come),
      * `error` why there is no list; `maps` the maps fetched so far by object id (the worker's `truth`
@@ -30,21 +33,34 @@ export function createState() {
      * truth map.
      */
     oracle: { index: null, error: null, maps: {}, revealed: false },
-    /** The race (raceState), null before the first. */
+    /** The race (raceState), null before the first and while one opens. */
     race: null,
-    /** The comparison: the core's last oracle bandit report, whether one is running, its progress (0..1). */
-    compare: { report: null, running: false, progress: 0 },
+    /**
+     * The race panel's line (`note`: what the race is, or why it could not start or failed) and whether a race
+     * is being opened (the worker scans every map's object first).
+     */
+    raceStatus: { opening: false, note: '' },
+    /**
+     * The comparison: the core's last oracle bandit report (or the partial one while it runs), whether one is
+     * running, its progress (0..1) and the line under the button.
+     */
+    compare: { report: null, running: false, progress: 0, note: '' },
   };
 }
 
+/** Whether the list of oracle maps `index` ([{object, file}], or null while it has not come) has one of `id`. */
+export const listed = (index, id) => !!index?.some((m) => m.object === id);
+
 /** Whether catalog object `id` has an oracle map (false while the list of maps has not come). */
-export function hasMap(state, id) {
-  return !!state.oracle.index?.some((m) => m.object === id);
-}
+export const hasMap = (state, id) => listed(state.oracle.index, id);
+
+/** The catalog objects that have an oracle map, in catalog order. */
+export const objectsWithMaps = (index, objects) => objects.filter((o) => listed(index, o.id));
 
 /**
  * A race: `config` (the oracle bandit config both lanes run with), `object` (catalog id), `run`, and the
- * worker's answer to `raceOpen` ({prior, priorArm, lanes}). `task`: null, 'step' or 'run'.
+ * worker's answer to `raceOpen` ({prior, priorArm, lanes}). `task`: null, 'step', 'run', or 'stop' (a run
+ * asked to stop after its current pull).
  */
 export function raceState({ config, object, run }, { prior, priorArm, lanes }) {
   return {
@@ -160,6 +176,7 @@ export function controls(state) {
   const maps = state.oracle.index?.length ?? 0;
   const racing = race?.task === 'run';
   // The race and the comparison share a worker where the pool is small: one at a time.
+  const raceBusy = state.raceStatus.opening || (race?.task ?? null) !== null;
   const raceOn = !!race && !raceOver(race) && !state.compare.running;
   return {
     reveal: {
@@ -167,11 +184,11 @@ export function controls(state) {
       label: state.oracle.revealed ? 'Hide the truth' : 'Reveal the truth',
     },
     // The race needs two maps at least: Neighbour PCB's held-out kernel is fitted on the other objects'.
-    raceStart: { disabled: !state.core || maps < 2 || race?.task != null || state.compare.running },
-    raceStep: { disabled: !raceOn || race.task !== null },
+    raceStart: { disabled: !state.core || maps < 2 || raceBusy || state.compare.running },
+    raceStep: { disabled: !raceOn || raceBusy },
     // While a race runs this button stops it.
-    raceRun: { disabled: !raceOn || (race.task !== null && !racing), label: racing ? 'Stop' : 'Run the race' },
-    compare: { disabled: !state.core || maps < 2 || state.compare.running || race?.task != null },
+    raceRun: { disabled: !raceOn || (raceBusy && !racing), label: racing ? 'Stop' : 'Run the race' },
+    compare: { disabled: !state.core || maps < 2 || state.compare.running || raceBusy },
     pick: { disabled: !learning || task !== null },
     // While a run goes on this button stops it.
     run: { disabled: !learning || (task !== null && !running), label: running ? 'Stop' : 'Run to decision' },

@@ -2,7 +2,7 @@
 // fills one element. No state of their own, no worker calls; canvases are drawn by maps.js and chart.js.
 
 import { degrees } from './grid.js';
-import { armState, training } from './state.js';
+import { armState, training, objectsWithMaps } from './state.js';
 
 /** Seconds one pick takes on the real robot (the paper's figure, used for the explanatory text only). */
 const REAL_PICK_S = 90;
@@ -176,15 +176,16 @@ export function armDescription(arm, session, grid) {
 
 const pct = (rate) => `${Math.round(rate * 100)} %`;
 
-/** The names of the objects that have an oracle map, in catalog order. */
-function mapNames(index, objects) {
-  return objects.filter((o) => index.some((m) => m.object === o.id)).map((o) => o.name);
-}
 
-/** A sentence on which objects have oracle maps (`index`: [{object, file}], `objects`: the catalog). */
+/**
+ * A sentence on which objects have oracle maps (`index`: [{object, file}], null while it has not come;
+ * `objects`: the catalog).
+ */
 export function mapsNote(index, objects) {
-  const names = mapNames(index, objects);
+  if (!index) return 'Looking for the oracle maps…';
+  const names = objectsWithMaps(index, objects).map((o) => o.name);
   if (!names.length) return 'No oracle maps are served with this page (data/oracle/ of the repository is empty).';
+  if (names.length === objects.length) return `Every one of the ${objects.length} objects has an oracle map.`;
   return `Oracle maps exist for ${names.length} of the ${objects.length} objects: ${names.join(', ')}.`;
 }
 
@@ -195,12 +196,13 @@ export function noMapText(o, oracle, objects) {
   return `There is no oracle map of the ${o.name.toLowerCase()} yet, so its truth cannot be shown. ` + mapsNote(oracle.index, objects);
 }
 
-/** Where a map came from: the file's produced_by (a `grasp-bandit` provenance), else its trials and seed. */
+/** Where a map came from: its trials and seed, and the `grasp-bandit` version that wrote it where the file says. */
 function provenance(truth) {
   const p = truth.produced_by;
   const trials = truth.trials_per_arm ? `${truth.trials_per_arm} simulated picks per arm` : 'simulated picks';
-  if (p) return `Measured with ${trials} by grasp-bandit ${p.version ?? ''} (${p.command ?? 'oracle'}).`;
-  return `Measured with ${trials}${truth.seed != null ? `, seed ${truth.seed}` : ''}; the file records no provenance (maps made before the physics rebuild).`;
+  const seed = truth.seed != null ? `, seed ${truth.seed}` : '';
+  const by = p?.version ? `, by grasp-bandit ${p.version} (${p.command ?? 'oracle'})` : '; the file does not say which version wrote it';
+  return `Measured with ${trials}${seed}${by}.`;
 }
 
 /**
@@ -243,12 +245,18 @@ export function truthArmDescription(arm, truth, s, grid) {
 
 /** `<option>`s of the objects that have an oracle map, in catalog order. */
 export function mapOptions(index, objects) {
-  return objects.filter((o) => index.some((m) => m.object === o.id)).map((o) => {
+  return objectsWithMaps(index, objects).map((o) => {
     const opt = document.createElement('option');
     opt.value = o.id;
     opt.textContent = o.name;
     return opt;
   });
+}
+
+/** The race's line once it is open: object, run, seed. */
+export function raceNote(race, objects) {
+  const name = objects.find((o) => o.id === race.object)?.name ?? race.object;
+  return `${name}, run ${race.run} of seed ${race.config.seed}: both algorithms start from the prior of its scan.`;
 }
 
 /** One lane's line: picks so far, successes, and how it ended. */
@@ -294,8 +302,9 @@ const signed = (v, d) => `${v >= 0 ? '+' : '−'}${Math.abs(v).toFixed(d)}`;
 /** The line under the comparison: objects, runs, the baseline of the differences, and the two reference rates. */
 export function compareNote(report, objects, algorithmNames) {
   const names = report.objects.map((o) => objects.find((x) => x.id === o.id)?.name ?? o.id);
+  const which = names.length === objects.length ? `All ${names.length} objects` : `${names.length} objects (${names.join(', ')})`;
   const first = report.algorithms[0].algorithm;
-  return `${report.objects.length} objects (${names.join(', ')}), ${report.config.runs} runs each, seed ${report.config.seed}; ` +
+  return `${which}, ${report.config.runs} runs each, seed ${report.config.seed}; ` +
     `differences are paired against ${algorithmNames[first] ?? first}, run by run. ` +
     `Without learning (the prior's grasp) the true success rate is ${report.prior_rate.toFixed(3)}; a learner that always ` +
     `found the best arm would reach ${report.best_rate.toFixed(3)}.`;
