@@ -13,6 +13,6 @@ pub use over_seeds::{
 };
 pub use paper::{paper_row, PaperRow, PAPER_TABLE1};
 pub use protocol::{
-    evaluate_object, run_protocol, table1, Block, ObjectResult, PaperCounts, PickSource, ProtocolRun, Table1, Totals,
-    CHECK_PICKS,
+    evaluate_object, keeps_first_grasp, run_protocol, table1, Block, ObjectResult, PaperCounts, PickSource,
+    ProtocolRun, Table1, Totals, CHECK_PICKS,
 };

@@ -114,17 +114,21 @@ impl ProtocolRun {
     }
 }
 
+/// Whether an object keeps its first grasp (the paper's top block, Δ = 0 and training = 3): training accepted
+/// the prior's arm after 3 straight successes. Its Prior round then stands as Marginal too; any other object
+/// gets a Marginal round of its own, even when training ended on the prior's arm.
+pub fn keeps_first_grasp(prior_arm: usize, decision: Outcome, training: Count) -> bool {
+    decision.kind == OutcomeKind::Accepted && decision.arm == prior_arm && training == Count { successes: 3, picks: 3 }
+}
+
 /// The paper's protocol on one object: `CHECK_PICKS` picks at `prior_arm` (Prior), training (Training),
 /// `CHECK_PICKS` picks at the learned arm (Marginal). An object whose first grasp is accepted after 3 straight
 /// successes keeps it, and its Prior count stands as Marginal too, as in the paper's top block.
 pub fn run_protocol<S: PickSource>(source: &mut S, prior_arm: usize) -> Result<ProtocolRun, S::Error> {
     let prior = source.check(prior_arm, CHECK_PICKS, CheckRound::Prior)?;
     let (decision, training) = source.train()?;
-    let kept_first_grasp = decision.kind == OutcomeKind::Accepted
-        && decision.arm == prior_arm
-        && training == Count { successes: 3, picks: 3 };
-    // The top block keeps its grasp: the paper reports its one round of 10 picks as both columns. Any
-    // other object gets a new round at the learned arm, even when training ended on the prior's arm.
+    let kept_first_grasp = keeps_first_grasp(prior_arm, decision, training);
+    // The top block keeps its grasp: the paper reports its one round of 10 picks as both columns.
     let marginal =
         if kept_first_grasp { prior } else { source.check(decision.arm, CHECK_PICKS, CheckRound::Marginal)? };
     let block = Block::classify(kept_first_grasp, prior, marginal);

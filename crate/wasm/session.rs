@@ -57,6 +57,15 @@ impl LearningSession {
         Ok(self.inner.decision().map(|d| d.into_ts()).transpose()?)
     }
 
+    /// Whether the decided session keeps its first grasp (Table 1's top block: the prior's arm accepted
+    /// after 3 straight successes), so that its Prior check stands as Marginal too; `undefined` while the
+    /// search goes on. Otherwise the Marginal column is a round of its own (`checkArm(arm, picks, true)`).
+    #[wasm_bindgen(js_name = keepsFirstGrasp)]
+    pub fn keeps_first_grasp(&self) -> Option<bool> {
+        let decision = self.inner.decision()?;
+        Some(evaluation::keeps_first_grasp(self.inner.prior_best_arm(), decision, self.inner.training()))
+    }
+
     /// Training picks so far as `[successes, picks]`.
     pub fn training(&self) -> Result<Ts<Count>, JsError> {
         Ok(self.inner.training().into_ts()?)

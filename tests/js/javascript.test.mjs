@@ -211,3 +211,21 @@ test("init() exists in the Node entry too and resolves to the API", async () => 
   assert.equal(ready.version(), api.version());
   assert.equal(ready.gridInfo().arm_count, 1764);
 });
+
+test("the Prior and Marginal rounds of a session's checks are evaluateObject's columns", () => {
+  const picks = api.protocolInfo().check_picks;
+  // The ruler learns a new grasp (a Marginal round of its own); the whiteout keeps its first one.
+  for (const object of ["ruler", "whiteout"]) {
+    const config = { object, seed: 1 };
+    const row = api.evaluateObject(config);
+    const l = new api.LearningSession(config);
+    assert.equal(l.keepsFirstGrasp(), undefined, "undecided");
+    const decision = l.runToDecision();
+    const prior = l.checkArm(l.priorBestArm(), picks);
+    const marginal = l.keepsFirstGrasp() ? prior : l.checkArm(decision.arm, picks, true);
+    assert.equal(l.keepsFirstGrasp(), object === "whiteout", `${object} keeps its first grasp`);
+    assert.deepEqual([prior, marginal], [row.prior, row.marginal], object);
+    throwsExactly(() => l.checkArm(decision.arm, picks, 1), "marginal must be true or false, got 1");
+    l.free();
+  }
+});

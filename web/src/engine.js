@@ -148,13 +148,18 @@ export class Learning {
   }
 
   /**
-   * `picks` check picks at `arm` (Table 1's Prior and Marginal columns): {arm, successes, picks}. The core
-   * seeds each pick from the session seed, the arm and the pick number only, so the count does not depend
-   * on training, on which worker asks, or on what else that worker checked.
+   * `picks` check picks at `arm` in Table 1's Prior round, or its Marginal round if `marginal`: {arm,
+   * successes, picks}. The core seeds each pick from the session seed, the round, the arm and the pick number
+   * only, so the count does not depend on training, on which worker asks, or on what else that worker checked.
    */
-  checkArm(arm, picks) {
-    const [successes, n] = this.session.checkArm(arm, picks);
+  checkArm(arm, picks, marginal = false) {
+    const [successes, n] = this.session.checkArm(arm, picks, marginal);
     return { arm, successes, picks: n };
+  }
+
+  /** Whether the decided session keeps its first grasp (Table 1's top block: its Prior round is its Marginal). */
+  keepsFirstGrasp() {
+    return this.session.keepsFirstGrasp() ?? false;
   }
 
   free() {

@@ -9,7 +9,7 @@ import * as views from './views.js';
 import { LearnView } from './learnview.js';
 import { OracleView } from './oracleview.js';
 import { renderStudy } from './study.js';
-import { priorVsMarginal, checkArms } from './check.js';
+import { priorVsMarginal, checkRounds } from './check.js';
 
 const $ = (id) => document.getElementById(id);
 /** The workers' key for the page's learning session. */
@@ -224,8 +224,8 @@ function takePick(r) {
   if (r.decision) {
     surfaces.learn.result(s);
     setStatus(`${state.object.name}: decided after ${training(s).picks} picks (${r.decision.kind}, arm ${r.decision.arm}).`);
-    // The check is likely next: start its workers now.
-    pool.warm(checkArms(s.scan.bestArm, r.decision.arm).length);
+    // The check is likely next: start a worker for each of its rounds now.
+    pool.warm(checkRounds(s.scan.bestArm, r.decision.arm, false).length);
   }
   drawProgressSoon();
 }
@@ -239,7 +239,8 @@ async function runCheck() {
   surfaces.learn.check(s);
   const t0 = performance.now();
   await sessionTask('check', async () => {
-    const r = await priorVsMarginal(pool, { config: s.config, priorArm: s.scan.bestArm, decidedArm: s.decision.arm, picks: checkPicks });
+    const keepsFirst = await pool.session('keepsFirstGrasp', { key: LIVE });
+    const r = await priorVsMarginal(pool, { config: s.config, priorArm: s.scan.bestArm, decidedArm: s.decision.arm, picks: checkPicks, keepsFirst });
     s.check = { ...r, ms: performance.now() - t0 };
     // For the e2e test, which compares the page's Table 1 row with the core's evaluateObject.
     const { picks, successes } = training(s);

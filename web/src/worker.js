@@ -101,7 +101,7 @@ const ops = {
    * session with that config serves (the count depends on the config, the arm and the pick numbers only);
    * otherwise the worker opens one under CHECK_KEY, so a second arm of the same check costs no new scan.
    */
-  checkArm: ({ config, arm, picks }) => {
+  checkArm: ({ config, arm, picks, marginal = false }) => {
     const json = JSON.stringify(config);
     let s = [...sessions.values()].find((x) => x.config === json);
     if (!s) {
@@ -109,8 +109,11 @@ const ops = {
       s = { learning: new engine.Learning(config), config: json, stop: false };
       sessions.set(CHECK_KEY, s);
     }
-    return s.learning.checkArm(arm, picks);
+    return s.learning.checkArm(arm, picks, marginal);
   },
+
+  /** Whether decided session `key` keeps its first grasp (the core's rule for Table 1's top block). */
+  keepsFirstGrasp: ({ key }) => session(key).learning.keepsFirstGrasp(),
 
   /** The oracle maps there are: [{object, file}]. */
   oracleIndex: () => oracle.mapIndex(),
