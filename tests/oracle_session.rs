@@ -66,7 +66,15 @@ fn a_stepped_run_is_the_benchmark_s_run_however_it_is_finished() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn runs_differ_and_paired_algorithms_share_their_draws() {
-    let bench = bench();
+    // Every arm of the ruler's map a fair coin, so that the draws decide the pulls whatever the committed map's
+    // rates are (at rates of 0 and 1 every run would pull the same arms).
+    let ruler_map = map(include_str!("../data/oracle/ruler.json"));
+    let coins = (0..grasp_bandit::grasp::ARM_COUNT).filter(|&a| ruler_map.covers(a)).map(|a| (a, 0.5));
+    let config = OracleBanditConfig { algorithms: Algorithm::ALL.to_vec(), seed: 5, ..OracleBanditConfig::default() };
+    let coin_ruler = OracleMap::new("ruler", coins).unwrap();
+    // A second map, for the held-out kernel (fitted on the other objects).
+    let maps = vec![coin_ruler, map(include_str!("../data/oracle/triangle-block.json"))];
+    let bench = OracleBench::new(maps, config).unwrap();
     let ruler = bench.object_index("ruler").unwrap();
     let pulls = |algorithm, run| {
         let mut s = bench.session(ruler, algorithm, run).unwrap();
