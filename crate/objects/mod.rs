@@ -15,6 +15,7 @@ mod kitchen;
 mod material;
 mod medical;
 mod part;
+mod shapes;
 mod toys;
 
 pub use catalog::{by_id, catalog, ids, summaries};
@@ -22,6 +23,7 @@ pub use material::Material;
 pub use part::{Part, PartShape};
 use rapier3d::prelude::*;
 use serde::{Deserialize, Serialize};
+pub use shapes::ObjectShapes;
 
 /// An object of the catalog in its reference pose. Invariant: at least one part; the object's frame has
 /// its origin on the table top at the workspace centre, z up, and every part rests at z >= 0 with the

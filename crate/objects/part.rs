@@ -135,7 +135,12 @@ impl Part {
 
     /// A collider builder for this part, placed in the object frame, with its mass and friction.
     pub fn collider(&self) -> ColliderBuilder {
-        ColliderBuilder::new(self.shared_shape()).position(self.pose()).mass(self.mass_kg).friction(self.friction)
+        self.collider_with(self.shared_shape())
+    }
+
+    /// The same collider builder with the part's shape built beforehand (see [`super::ObjectShapes`]).
+    pub fn collider_with(&self, shape: SharedShape) -> ColliderBuilder {
+        ColliderBuilder::new(shape).position(self.pose()).mass(self.mass_kg).friction(self.friction)
     }
 }
 

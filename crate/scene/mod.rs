@@ -14,7 +14,7 @@ pub use contact::{PadContacts, PartSurface};
 pub use gripper::{FingerCommand, Gripper, GripperSpec, PadKind, PalmPose};
 pub use world::SceneSettings;
 
-use crate::objects::ObjectSpec;
+use crate::objects::{ObjectShapes, ObjectSpec};
 use rapier3d::prelude::*;
 
 /// Height above the table the object is released from when a scene is built, metres.
@@ -40,6 +40,12 @@ impl Scene {
     /// A world with the object resting in its reference pose (frame at the origin) and the gripper open at
     /// `palm`. The object spec must be valid (at least one part, positive masses): callers validate it.
     pub fn new(object: &ObjectSpec, settings: &SceneSettings, gripper: &GripperSpec, palm: PalmPose) -> Self {
+        Self::with_shapes(&ObjectShapes::of_valid(object), settings, gripper, palm)
+    }
+
+    /// The same world made of shapes built beforehand: trials of one object share them.
+    pub fn with_shapes(shapes: &ObjectShapes, settings: &SceneSettings, gripper: &GripperSpec, palm: PalmPose) -> Self {
+        let object = shapes.object();
         let mut world = world::physics_world(settings);
         let table = table::insert_table(&mut world);
         // No CCD on the object: its speed stays below a few m/s (a 5 mm slab moves 2 mm per step at 240 Hz
@@ -50,16 +56,11 @@ impl Scene {
         let body = RigidBodyBuilder::dynamic().translation(Vector::new(0.0, 0.0, RELEASE_HEIGHT_M)).build();
         let object_handle = world.bodies.insert(body);
         // Each collider's user data is its part's index: the pad contacts look the part's surface up by it.
-        let object_colliders = object
-            .parts
-            .iter()
+        let object_colliders = shapes
+            .colliders()
             .enumerate()
-            .map(|(i, part)| {
-                world.colliders.insert_with_parent(
-                    part.collider().user_data(i as u128),
-                    object_handle,
-                    &mut world.bodies,
-                )
+            .map(|(i, collider)| {
+                world.colliders.insert_with_parent(collider.user_data(i as u128), object_handle, &mut world.bodies)
             })
             .collect();
         let gripper = Gripper::insert(&mut world, gripper, palm, ActiveHooks::MODIFY_SOLVER_CONTACTS);

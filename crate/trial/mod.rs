@@ -11,8 +11,9 @@
 //!
 //! Success is decided only by what the simulated bodies do: the finger gap the motors reach against the
 //! object, and where the object is. Every trial builds a fresh scene with the object in its reference
-//! pose, so a [`TrialRecord`] depends only on (object, grasp, model height, settings, seed). Every figure
-//! is in docs/physics.md with its source.
+//! pose, so a [`TrialRecord`] depends only on (object, grasp, model height, settings, seed); trials of one
+//! object may share its shapes ([`pick_shapes`]), which changes nothing in the records. Every figure is in
+//! docs/physics.md with its source; what a trial costs, in docs/benchmarks.md.
 
 pub mod arm;
 pub mod oracle;
@@ -24,7 +25,7 @@ pub use record::{BodyPose, FailureReason, PoseFrame, Stage, TrialRecord};
 pub use settings::{SettingError, TrialSettings};
 
 use crate::grasp::{GraspCell, GraspError};
-use crate::objects::{ObjectError, ObjectSpec};
+use crate::objects::{ObjectError, ObjectShapes, ObjectSpec};
 use crate::scene::{FingerCommand, PalmPose, Scene};
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64Mcg;
@@ -96,6 +97,26 @@ pub fn pick(
     seed: u64,
     record_poses: bool,
 ) -> Result<TrialRecord, TrialError> {
+    check_inputs(grasp, model_height_m, settings)?;
+    pick_shapes(&ObjectShapes::new(object)?, grasp, model_height_m, settings, seed, record_poses)
+}
+
+/// [`pick`] of an object whose shapes were built beforehand ([`ObjectShapes::new`] validated it): the
+/// picks of [`pick_many`] and the oracle share one set. Gives the same record as [`pick`].
+pub fn pick_shapes(
+    shapes: &ObjectShapes,
+    grasp: GraspCell,
+    model_height_m: f32,
+    settings: &TrialSettings,
+    seed: u64,
+    record_poses: bool,
+) -> Result<TrialRecord, TrialError> {
+    let grasp = check_inputs(grasp, model_height_m, settings)?;
+    Ok(Pick::new(shapes, grasp, model_height_m, settings, seed, record_poses).run())
+}
+
+/// Checks what a pick gets besides the object; returns the grasp checked.
+fn check_inputs(grasp: GraspCell, model_height_m: f32, settings: &TrialSettings) -> Result<GraspCell, TrialError> {
     settings.validate()?;
     let grasp = GraspCell::new(grasp.ix, grasp.iy, grasp.orientation)?;
     if !model_height_m.is_finite() {
@@ -105,8 +126,7 @@ pub fn pick(
             expected: "a finite height",
         }));
     }
-    object.validate()?;
-    Ok(Pick::new(object, grasp, model_height_m, settings, seed, record_poses).run())
+    Ok(grasp)
 }
 
 /// Per-trial seeds, e.g. from (arm, trial number): see [`crate::seed`].
@@ -137,18 +157,15 @@ pub fn pick_many(
     seed: u64,
     trials: usize,
 ) -> Result<PickReport, TrialError> {
+    check_inputs(grasp, model_height_m, settings)?;
+    let shapes = ObjectShapes::new(object)?;
     let mut out = Vec::with_capacity(trials);
     for i in 0..trials as u64 {
-        let r = pick(object, grasp, model_height_m, settings, seed.wrapping_add(i), false)?;
+        let r = pick_shapes(&shapes, grasp, model_height_m, settings, seed.wrapping_add(i), false)?;
         out.push(TrialSummary { success: r.success, stage: r.stage, reason: r.reason });
     }
     let successes = out.iter().filter(|t| t.success).count();
     Ok(PickReport { trials: out, successes })
-}
-
-/// Highest point of the object in its reference pose, metres.
-fn reference_top_m(object: &ObjectSpec) -> f32 {
-    object.parts.iter().map(|p| p.collider().build().compute_aabb().maxs.z).fold(0.0, f32::max)
 }
 
 /// The state of one running trial.
@@ -169,7 +186,7 @@ struct Pick<'a> {
 
 impl<'a> Pick<'a> {
     fn new(
-        object: &ObjectSpec,
+        object: &ObjectShapes,
         grasp: GraspCell,
         model_height_m: f32,
         settings: &'a TrialSettings,
@@ -184,10 +201,10 @@ impl<'a> Pick<'a> {
         let palm = PalmPose {
             x_m: target.x_m + dx,
             y_m: target.y_m + dy,
-            z_m: reference_top_m(object) + HOVER_CLEARANCE_M,
+            z_m: object.reference_top_m() + HOVER_CLEARANCE_M,
             closing_rad: target.closing_rad + da,
         };
-        let scene = Scene::new(object, &settings.scene(), &settings.gripper(), palm);
+        let scene = Scene::with_shapes(object, &settings.scene(), &settings.gripper(), palm);
         let sample_every = ((1.0 / (settings.pose_sample_hz * settings.timestep_s)).round() as usize).max(1);
         let mut pick = Self {
             settings,

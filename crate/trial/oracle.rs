@@ -1,9 +1,9 @@
 //! The oracle: every arm's success rate estimated from many simulated picks, the ground truth later stages
 //! (the bandit's choices, the prior's quality) are compared against.
 
-use super::{derive_seed, pick, TrialError, TrialSettings};
+use super::{derive_seed, pick_shapes, TrialError, TrialSettings};
 use crate::grasp::GraspCell;
-use crate::objects::ObjectSpec;
+use crate::objects::{ObjectShapes, ObjectSpec};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
@@ -43,9 +43,12 @@ pub fn estimate_arm(
     trials: usize,
 ) -> Result<ArmEstimate, TrialError> {
     let arm = grasp.arm();
+    super::check_inputs(grasp, model_height_m, settings)?;
+    let shapes = ObjectShapes::new(object)?;
     let mut successes = 0;
     for i in 0..trials {
-        if pick(object, grasp, model_height_m, settings, derive_seed(seed, arm as u64, i as u64), false)?.success {
+        let trial_seed = derive_seed(seed, arm as u64, i as u64);
+        if pick_shapes(&shapes, grasp, model_height_m, settings, trial_seed, false)?.success {
             successes += 1;
         }
     }
