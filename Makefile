@@ -1,7 +1,7 @@
 # The two commands of the README. Both install what is missing (see scripts/setup.sh) and then run.
 PORT ?= 8080
 
-.PHONY: demo test site setup pkg wasm-size bench-wasm
+.PHONY: demo test site setup pkg wasm-size bench-wasm oracle
 
 ## Build the wasm package and serve the demo on http://127.0.0.1:$(PORT)/
 demo:
@@ -17,6 +17,10 @@ site:
 
 setup:
 	bash scripts/setup.sh
+
+## Regenerate the oracle maps of all 30 objects in data/oracle/ (900 arms x 8 trials each, all cores)
+oracle:
+	cargo run --release --features cli -- oracle --out-dir data/oracle --trials-per-arm 8 --seed 1
 
 pkg:
 	bash scripts/build-pkg.sh

@@ -1,8 +1,8 @@
 //! Behaviour of each algorithm on small hand-made instances (native and wasm).
 
 use grasp_bandit::bandit::{
-    replay, Algorithm, Bandit, BanditError, Decision, Hdoc, Ocb, OutcomeKind, Params, Pcb, Policy, ReplayRequest,
-    Thompson, Uniform,
+    neighbour::LogLikelihoodRatios, replay, Algorithm, ArmGrid, Bandit, BanditError, Decision, Hdoc, Kernel,
+    NeighbourPcb, Ocb, OutcomeKind, Params, Pcb, Policy, ReplayRequest, Thompson, Uniform,
 };
 use wasm_bindgen_test::wasm_bindgen_test;
 
@@ -152,6 +152,111 @@ fn hdoc_pulls_every_arm_first_then_by_ucb() {
     for arm in 0..3 {
         assert_ne!(hdoc.arm(arm).unwrap().decision, Decision::Accept);
     }
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn every_algorithm_keeps_the_bandit_protocol() {
+    // 1764 arms (the grasp grid, where Neighbour PCB shares evidence), a budget of 60 and rewards that mix.
+    let prior: Vec<f64> = (0..1764).map(|i| ((i * 37) % 101) as f64 / 100.0).collect();
+    let params = Params { max_tries: 60, ..Params::PAPER };
+    for algorithm in Algorithm::ALL {
+        let mut bandit = algorithm.start(&params, &prior, 5).unwrap();
+        let mut pulls = 0;
+        while let Some(arm) = bandit.next_arm() {
+            assert_eq!(bandit.next_arm(), Some(arm), "{algorithm}: asking twice gives the same arm");
+            assert!(bandit.decision().is_none());
+            let other = (arm + 1) % prior.len();
+            assert!(bandit.observe(other, true).is_err(), "{algorithm}: observing another arm is an error");
+            bandit.observe(arm, (arm + pulls) % 3 == 0).unwrap();
+            pulls += 1;
+            assert_eq!(bandit.pulls(), pulls as u32);
+        }
+        let outcome = bandit.decision().expect("next_arm is None exactly when a decision exists");
+        assert!(pulls <= 60 && outcome.arm < prior.len(), "{algorithm}");
+        assert!(bandit.observe(outcome.arm, true).is_err(), "{algorithm}: nothing is recorded after the end");
+        assert_eq!(bandit.arms().len(), prior.len());
+    }
+}
+
+/// A 1764-arm prior that is `low` everywhere except `high` at the given arms.
+fn grasp_prior(low: f64, high: &[(usize, f64)]) -> Vec<f64> {
+    let mut prior = vec![low; 1764];
+    for &(arm, p) in high {
+        prior[arm] = p;
+    }
+    prior
+}
+
+/// The same log likelihood ratios in every relation.
+fn kernel(success: f64, failure: f64) -> Kernel {
+    Kernel::uniform(LogLikelihoodRatios { success, failure })
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn neighbour_pcb_moves_away_from_a_failure() {
+    let g = ArmGrid::GRASP;
+    let (a, next_to_a, far) = (g.arm(10, 10, 2), g.arm(11, 10, 2), g.arm(4, 4, 2));
+    let prior = grasp_prior(0.1, &[(a, 1.0), (next_to_a, 0.99), (far, 0.95)]);
+    let mut learner = NeighbourPcb::with_kernel(&Params::PAPER, &prior, g, kernel(1.0, 0.5f64.ln())).unwrap();
+    let mut pcb = Pcb::new(&Params::PAPER, &prior).unwrap();
+    for b in [&mut learner as &mut dyn Bandit, &mut pcb] {
+        assert_eq!(b.next_arm(), Some(a));
+        b.observe(a, false).unwrap();
+    }
+    assert_eq!(pcb.next_arm(), Some(next_to_a), "PCB follows the prior");
+    assert_eq!(learner.next_arm(), Some(far), "a failed neighbour halves the odds of (0.99 + 1) / 3");
+    let p = 1.99 / 3.0;
+    let expected = 1.0 / (1.0 + (1.0 - p) / p * 2.0);
+    assert!((learner.arm(next_to_a).unwrap().score - expected).abs() < 1e-15);
+    assert_eq!(learner.arm(far).unwrap().score, 1.95 / 3.0, "no neighbour pulled: PCB's score");
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn neighbour_pcb_accepts_and_rejects_on_the_arm_s_own_evidence() {
+    let g = ArmGrid::GRASP;
+    let (a, b) = (g.arm(10, 10, 0), g.arm(11, 10, 0));
+    let prior = grasp_prior(0.0, &[(a, 1.0), (b, 1.0)]);
+    let strong = kernel(4.0f64.ln(), 0.5f64.ln());
+    let mut learner = NeighbourPcb::with_kernel(&Params::PAPER, &prior, g, strong).unwrap();
+    // A success: the untried neighbour's odds quadruple, but it is capped at PCB's best untried score 2/3,
+    // the arm's own score; the tie goes to the arm with real pulls, as in PCB.
+    learner.observe(a, true).unwrap();
+    assert_eq!(learner.arm(b).unwrap().score, 2.0 / 3.0);
+    assert_eq!(learner.arm(b).unwrap().decision, Decision::Continue, "shared successes never accept");
+    assert_eq!(learner.next_arm(), Some(a));
+    learner.observe(a, true).unwrap();
+    learner.observe(a, true).unwrap();
+    let outcome = learner.decision().unwrap();
+    assert_eq!((outcome.kind, outcome.arm, learner.pulls()), (OutcomeKind::Accepted, a, 3), "3 straight successes");
+    // One failure with no success rejects an arm, whatever its neighbours did.
+    let prior = grasp_prior(0.0, &[(a, 0.9), (b, 1.0)]);
+    let mut learner = NeighbourPcb::with_kernel(&Params::PAPER, &prior, g, strong).unwrap();
+    // b succeeds (a is lifted to the cap and ties b: b has the pulls), b fails (b scores 1/2, a stays lifted
+    // by the net ratio 4 * 0.5), then a is tried and fails.
+    for (arm, success) in [(b, true), (b, false), (a, false)] {
+        assert_eq!(learner.next_arm(), Some(arm));
+        learner.observe(arm, success).unwrap();
+    }
+    assert_eq!(learner.shared(a).successes.iter().sum::<u32>(), 1);
+    assert_eq!(learner.arm(a).unwrap().decision, Decision::Reject);
+    assert_eq!(learner.arm(b).unwrap().decision, Decision::Continue);
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn neighbour_pcb_off_the_grasp_grid_is_pcb() {
+    // 20 arms have no grid: no neighbours, PCB's pulls.
+    let prior: Vec<f64> = (0..20).map(|i| f64::from(i % 7) / 6.0).collect();
+    let mut learner = Algorithm::NeighbourPcb.start(&Params::PAPER, &prior, 0).unwrap();
+    let mut pcb = Pcb::new(&Params::PAPER, &prior).unwrap();
+    let reward = |arm: usize, j: usize| (arm + j) % 3 == 1;
+    assert_eq!(drive(learner.as_mut(), reward), drive(&mut pcb, reward));
+    assert_eq!(learner.decision(), pcb.decision());
+    let grid = ArmGrid::new(2, 2).unwrap();
+    assert!(matches!(
+        NeighbourPcb::with_kernel(&Params::PAPER, &prior, grid, Kernel::NONE),
+        Err(BanditError::GridMismatch { arms: 20, grid: 16 })
+    ));
+    assert!(NeighbourPcb::with_kernel(&Params::PAPER, &prior[..16], grid, kernel(f64::NAN, 0.0)).is_err());
 }
 
 fn request(algorithm: Algorithm, outcomes: Vec<Vec<u8>>) -> ReplayRequest {

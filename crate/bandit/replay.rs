@@ -5,7 +5,8 @@ use serde::{Deserialize, Serialize};
 use super::{validate_prior, Algorithm, Bandit, BanditError, Outcome, Params};
 
 /// Input of `replay`: `outcomes[i][j]` is the reward (0 or 1) of the j-th pull of arm i.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, tsify::Tsify)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(deny_unknown_fields)]
 pub struct ReplayRequest {
     pub algorithm: Algorithm,
@@ -14,11 +15,13 @@ pub struct ReplayRequest {
     pub outcomes: Vec<Vec<u8>>,
     /// Seed of the sampling algorithms (Thompson); 0 when absent.
     #[serde(default)]
+    #[cfg_attr(target_arch = "wasm32", tsify(type = "number | bigint"))]
     pub seed: u64,
 }
 
 /// Output of `replay`: the arms in pull order and how the search ended.
-#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize, tsify::Tsify)]
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct ReplayResponse {
     pub pulls: Vec<usize>,
     pub decision: Outcome,

@@ -4,12 +4,11 @@
 
 use crate::bandit::{Algorithm, ArmState, Bandit, BanditError, Outcome, Params};
 use crate::depth::HeightModel;
-use crate::evaluation::Count;
 use crate::grasp::{GraspCell, GraspError};
 use crate::objects::{self, ObjectError, ObjectSpec};
-use crate::prior::{perceive, Perception, PerceptionError, PerceptionSettings};
+use crate::perception::{perceive, Perception, PerceptionError, PerceptionSettings};
 use crate::seed::derive_seed;
-use crate::trial::{self, TrialError, TrialRecord, TrialSettings};
+use crate::trial::{self, Count, TrialError, TrialRecord, TrialSettings};
 use serde::{Deserialize, Serialize};
 
 /// Independent random streams of one session, all derived from its seed.
@@ -24,7 +23,8 @@ const STREAM_CHECK_MARGINAL: u64 = 1 << 21;
 
 /// A round of check picks: the paper's Prior column (10 picks at the prior's best arm before training)
 /// or its Marginal column (10 picks at the learned arm after it). Each draws its own servo noise.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, tsify::Tsify)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum CheckRound {
     Prior,
@@ -44,18 +44,17 @@ impl CheckRound {
 
 /// What a session is asked to do. The defaults are the paper's: PCB with k = 0.7, accept 0.7, reject 0.95,
 /// epsilon 0.2 and at most 50 training picks.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, tsify::Tsify)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(default)]
 pub struct SessionConfig {
     /// Catalog id of the object, e.g. `ruler`.
     pub object: String,
     pub algorithm: Algorithm,
     pub params: Params,
+    #[cfg_attr(target_arch = "wasm32", tsify(type = "number | bigint"))]
     pub seed: u64,
-    // The stage settings keep their own JSON shapes; from JS they are optional overrides.
-    #[tsify(optional, type = "Record<string, unknown>")]
     pub perception: PerceptionSettings,
-    #[tsify(optional, type = "Record<string, unknown>")]
     pub trial: TrialSettings,
 }
 
@@ -88,7 +87,8 @@ pub enum SessionError {
 }
 
 /// One training pick: which arm the bandit chose and what the simulated robot did.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, tsify::Tsify)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct PickEvent {
     /// 0-based number of this pick in the session.
     pub index: u32,

@@ -16,11 +16,13 @@
 //! docs/physics.md with its source; what a trial costs, in docs/benchmarks.md.
 
 pub mod arm;
+mod count;
 pub mod oracle;
 pub mod record;
 pub mod settings;
 pub mod trajectory;
 
+pub use count::Count;
 pub use record::{BodyPose, FailureReason, PoseFrame, Stage, TrialRecord};
 pub use settings::{SettingError, TrialSettings};
 
@@ -133,7 +135,8 @@ fn check_inputs(grasp: GraspCell, model_height_m: f32, settings: &TrialSettings)
 pub use crate::seed::derive_seed;
 
 /// The short form of a trial that `pick` prints (docs/cli.md).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, tsify::Tsify)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct TrialSummary {
     pub success: bool,
     pub stage: Stage,
@@ -141,7 +144,8 @@ pub struct TrialSummary {
 }
 
 /// The answer of the `pick` operation: `{"trials": [...], "successes": n}`.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, tsify::Tsify)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct PickReport {
     pub trials: Vec<TrialSummary>,
     pub successes: usize,

@@ -4,7 +4,8 @@
 use serde::{Deserialize, Serialize};
 
 /// The stages of a pick, in order.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize, tsify::Tsify)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum Stage {
     /// Moving down to the grasp height.
@@ -21,8 +22,23 @@ pub enum Stage {
     Done,
 }
 
+impl Stage {
+    /// The JSON name (`descend`, ..., `done`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Stage::Descend => "descend",
+            Stage::Close => "close",
+            Stage::Lift => "lift",
+            Stage::Shake => "shake",
+            Stage::Release => "release",
+            Stage::Done => "done",
+        }
+    }
+}
+
 /// Why a pick failed.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, tsify::Tsify)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum FailureReason {
     /// The fingers closed fully: nothing between them.
@@ -35,15 +51,29 @@ pub enum FailureReason {
     Stuck,
 }
 
+impl FailureReason {
+    /// The JSON name (`missed`, `slipped_on_lift`, ...).
+    pub fn name(self) -> &'static str {
+        match self {
+            FailureReason::Missed => "missed",
+            FailureReason::SlippedOnLift => "slipped_on_lift",
+            FailureReason::DroppedInShake => "dropped_in_shake",
+            FailureReason::Stuck => "stuck",
+        }
+    }
+}
+
 /// A body's pose: position in metres and orientation as a unit quaternion `[x, y, z, w]`.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, tsify::Tsify)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct BodyPose {
     pub position_m: [f32; 3],
     pub quaternion: [f32; 4],
 }
 
 /// The poses of all moving bodies at one instant.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, tsify::Tsify)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct PoseFrame {
     pub time_s: f32,
     pub palm: BodyPose,
@@ -53,7 +83,8 @@ pub struct PoseFrame {
 }
 
 /// The outcome of one pick. It depends only on (object, grasp, settings, seed).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, tsify::Tsify)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct TrialRecord {
     /// Held through the shake and released cleanly.
     pub success: bool,

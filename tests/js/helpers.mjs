@@ -33,7 +33,7 @@ export async function installPackage() {
   });
   // The import must resolve by package name from the consumer project, as in a user's code.
   const entry = join(project, "entry.mjs");
-  writeFileSync(entry, 'export * from "grasp-bandit";\n');
+  writeFileSync(entry, 'export * from "grasp-bandit";\nexport { default } from "grasp-bandit";\n');
   const api = await import(pathToFileURL(entry).href);
   return { api, project, packInfo };
 }
@@ -44,13 +44,19 @@ export function cliPath() {
   return path && existsSync(path) ? path : null;
 }
 
-/** Runs the native CLI with `args` and parses its JSON output; throws with its stderr on failure. */
+/**
+ * Runs the native CLI with `args` and parses its JSON output; throws with its stderr on failure. Returns the
+ * document without its `produced_by` (docs/cli.md): the CLI's provenance, which the package's results do
+ * not carry.
+ */
 export function cliJson(args, input) {
   const path = cliPath();
   if (!path) throw new Error("GRASP_BANDIT_CLI is not set to a built grasp-bandit binary");
   const run = spawnSync(path, args, { input, encoding: "utf8", maxBuffer: 1 << 28 });
   if (run.status !== 0) throw new Error(`grasp-bandit ${args.join(" ")} exited ${run.status}: ${run.stderr}`);
-  return JSON.parse(run.stdout);
+  const { produced_by, ...document } = JSON.parse(run.stdout);
+  if (produced_by?.program !== "grasp-bandit") throw new Error(`grasp-bandit ${args.join(" ")}: no produced_by`);
+  return document;
 }
 
 /**
@@ -76,6 +82,20 @@ export function firstDifference(a, b, path = "$") {
     if (d) return d;
   }
   return null;
+}
+
+/**
+ * Headless Debian Chromium through playwright-core (never a downloaded browser), with the flags a closed
+ * network needs (otherwise Chromium keeps trying hosts that are refused).
+ */
+export async function launchChromium() {
+  const { chromium } = await import("playwright-core");
+  return chromium.launch({
+    executablePath: process.env.CHROMIUM ?? "/usr/bin/chromium",
+    headless: true,
+    args: ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
+      "--disable-component-update", "--disable-sync"],
+  });
 }
 
 /** `skip` option for tests that need the native CLI: skipped when it is not built, but never under CI. */

@@ -1,13 +1,16 @@
-//! The whole perception pipeline as one call: scan -> Parzen map -> 21 x 21 model -> prior.
+//! Perception: the whole pipeline from an object to the robot's belief about it, as one call: IR scan ->
+//! Parzen map -> 21 x 21 model -> prior. It sits above the stages it joins ([`crate::scan`],
+//! [`crate::depth`], [`crate::prior`]) and below the learning session.
 
-use super::{GraspPrior, PriorError};
 use crate::depth::{parzen_depth_map, DepthError, DepthMap, HeightModel, ParzenSettings};
 use crate::objects::{by_id, ObjectError, ObjectSpec};
+use crate::prior::{GraspPrior, PriorError};
 use crate::scan::{raster_scan, Reading, ScanError, ScanSettings};
 use serde::{Deserialize, Serialize};
 
 /// Settings of every perception stage; the defaults are the paper's.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(default)]
 pub struct PerceptionSettings {
     pub scan: ScanSettings,
@@ -87,7 +90,8 @@ impl Perception {
 
 /// The `scan` JSON document: the model as `depth[iy][ix]` (metres above the table), the prior as
 /// `prior[o][iy][ix]`, and how many readings the sweep kept.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, tsify::Tsify)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct ScanReport {
     pub object: String,
     pub depth: Vec<Vec<f32>>,
