@@ -44,7 +44,12 @@ impl Scene {
     }
 
     /// The same world made of shapes built beforehand: trials of one object share them.
-    pub fn with_shapes(shapes: &ObjectShapes, settings: &SceneSettings, gripper: &GripperSpec, palm: PalmPose) -> Self {
+    pub fn with_shapes(
+        shapes: &ObjectShapes<'_>,
+        settings: &SceneSettings,
+        gripper: &GripperSpec,
+        palm: PalmPose,
+    ) -> Self {
         let object = shapes.object();
         let mut world = world::physics_world(settings);
         let table = table::insert_table(&mut world);

@@ -106,7 +106,7 @@ pub fn pick(
 /// [`pick`] of an object whose shapes were built beforehand ([`ObjectShapes::new`] validated it): the
 /// picks of [`pick_many`] and the oracle share one set. Gives the same record as [`pick`].
 pub fn pick_shapes(
-    shapes: &ObjectShapes,
+    shapes: &ObjectShapes<'_>,
     grasp: GraspCell,
     model_height_m: f32,
     settings: &TrialSettings,
@@ -190,7 +190,7 @@ struct Pick<'a> {
 
 impl<'a> Pick<'a> {
     fn new(
-        object: &ObjectShapes,
+        object: &ObjectShapes<'_>,
         grasp: GraspCell,
         model_height_m: f32,
         settings: &'a TrialSettings,
