@@ -116,6 +116,8 @@ fn bad_settings_and_grasps_are_typed_errors() {
     assert_eq!(bad(TrialSettings { grip_force_n: -5.0, ..Default::default() }), "grip_force_n");
     assert_eq!(bad(TrialSettings { timestep_s: 0.0, ..Default::default() }), "timestep_s");
     assert_eq!(bad(TrialSettings { solver_iterations: 0, ..Default::default() }), "solver_iterations");
+    assert_eq!(bad(TrialSettings { prediction_distance_m: 0.0, ..Default::default() }), "prediction_distance_m");
+    assert_eq!(bad(TrialSettings { prediction_distance_m: 0.1, ..Default::default() }), "prediction_distance_m");
     let out_of_grid = GraspCell { ix: 21, iy: 0, orientation: 0 };
     assert_eq!(
         pick(&ruler, out_of_grid, 0.005, &TrialSettings::default(), 0, false),

@@ -7,7 +7,8 @@ use rapier3d::prelude::*;
 pub const GRAVITY_M_S2: f32 = 9.81;
 
 /// Integration settings of a scene. Invariant (checked by `trial::TrialSettings::validate`):
-/// `0 < timestep_s <= 1/60`, `1 <= solver_iterations <= 32`, `contact_frequency_hz > 0`.
+/// `0 < timestep_s <= 1/60`, `1 <= solver_iterations <= 32`, `contact_frequency_hz > 0`,
+/// `0 < prediction_distance_m <= 0.05`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SceneSettings {
     /// Simulated seconds per step. 1/240 s: a finger closing at 0.1 m/s moves 0.4 mm per step, and a 4 mm
@@ -24,11 +25,22 @@ pub struct SceneSettings {
     pub contact_frequency_hz: f32,
     /// Damping ratio of contact constraints (1 = critical: no bounce, no sink).
     pub contact_damping_ratio: f32,
+    /// Gap below which two colliders get (speculative) contact constraints, metres: rapier's default,
+    /// 0.02. Most of a step's cost is these constraints (docs/benchmarks.md): the fingers open 8-9 mm from
+    /// an object's sides and the palm 4 mm above it carry ten of them. 5 mm halves the cost but changes
+    /// the records (a rim grasp of the red bowl held 27 of 30 times instead of 17), so the default stays.
+    pub prediction_distance_m: f32,
 }
 
 impl Default for SceneSettings {
     fn default() -> Self {
-        Self { timestep_s: 1.0 / 240.0, solver_iterations: 6, contact_frequency_hz: 300.0, contact_damping_ratio: 1.0 }
+        Self {
+            timestep_s: 1.0 / 240.0,
+            solver_iterations: 6,
+            contact_frequency_hz: 300.0,
+            contact_damping_ratio: 1.0,
+            prediction_distance_m: 0.02,
+        }
     }
 }
 
@@ -39,6 +51,8 @@ pub fn physics_world(settings: &SceneSettings) -> PhysicsWorld {
     let p = &mut world.integration_parameters;
     p.dt = settings.timestep_s;
     p.num_solver_iterations = settings.solver_iterations;
+    // The world is in metres (rapier's `length_unit` 1), so the normalized distance is the distance.
+    p.normalized_prediction_distance = settings.prediction_distance_m;
     let softness = SpringCoefficients::new(settings.contact_frequency_hz, settings.contact_damping_ratio);
     p.contact_softness = softness;
     // The table is as stiff as the fingers: one softness for all contacts.

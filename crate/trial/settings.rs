@@ -56,6 +56,9 @@ pub struct TrialSettings {
     pub shake_half_stroke_s: f32,
     /// Rate at which body poses are recorded when asked for, Hz.
     pub pose_sample_hz: f32,
+    /// Gap below which colliders get speculative contacts, metres ([`SceneSettings::prediction_distance_m`]:
+    /// a smaller one is faster and changes the records).
+    pub prediction_distance_m: f32,
 }
 
 impl Default for TrialSettings {
@@ -73,6 +76,7 @@ impl Default for TrialSettings {
             shake_stroke_m: EIN_SHAKE_STROKE_M,
             shake_half_stroke_s: BAXTER_SHAKE_HALF_STROKE_S,
             pose_sample_hz: 30.0,
+            prediction_distance_m: scene.prediction_distance_m,
         }
     }
 }
@@ -90,7 +94,7 @@ impl TrialSettings {
     /// Checks every field; NaN and infinities are rejected everywhere.
     pub fn validate(&self) -> Result<(), SettingError> {
         let spec = self.gripper();
-        let checks: [(&'static str, f64, bool, &'static str); 10] = [
+        let checks: [(&'static str, f64, bool, &'static str); 11] = [
             ("servo_noise_m", self.servo_noise_m as f64, (0.0..=0.02).contains(&self.servo_noise_m), "0 to 0.02 m"),
             (
                 "servo_noise_rad",
@@ -131,6 +135,12 @@ impl TrialSettings {
                 self.pose_sample_hz > 0.0 && self.pose_sample_hz <= 1000.0,
                 "above 0 and at most 1000 Hz",
             ),
+            (
+                "prediction_distance_m",
+                self.prediction_distance_m as f64,
+                self.prediction_distance_m > 0.0 && self.prediction_distance_m <= 0.05,
+                "above 0 and at most 0.05 m",
+            ),
         ];
         // `contains` and comparisons are false for NaN, so NaN fails every check.
         match checks.into_iter().find(|(_, _, ok, _)| !ok) {
@@ -149,6 +159,7 @@ impl TrialSettings {
         SceneSettings {
             timestep_s: self.timestep_s,
             solver_iterations: self.solver_iterations,
+            prediction_distance_m: self.prediction_distance_m,
             ..SceneSettings::default()
         }
     }
