@@ -10,6 +10,7 @@ use crate::evaluation::{self, ObjectResult};
 use crate::objects;
 use crate::session::{self, CheckRound, PickEvent, SessionConfig};
 use crate::trial::Count;
+use serde::{Deserialize, Serialize};
 use tsify::{Ts, Tsify};
 use wasm_bindgen::prelude::*;
 
@@ -54,6 +55,15 @@ impl LearningSession {
     /// How the search ended, `undefined` while it goes on.
     pub fn decision(&self) -> Result<Option<Ts<Outcome>>, JsError> {
         Ok(self.inner.decision().map(|d| d.into_ts()).transpose()?)
+    }
+
+    /// Whether the decided session keeps its first grasp (Table 1's top block: the prior's arm accepted
+    /// after 3 straight successes), so that its Prior check stands as Marginal too; `undefined` while the
+    /// search goes on. Otherwise the Marginal column is a round of its own (`checkArm(arm, picks, true)`).
+    #[wasm_bindgen(js_name = keepsFirstGrasp)]
+    pub fn keeps_first_grasp(&self) -> Option<bool> {
+        let decision = self.inner.decision()?;
+        Some(evaluation::keeps_first_grasp(self.inner.prior_best_arm(), decision, self.inner.training()))
     }
 
     /// Training picks so far as `[successes, picks]`.
@@ -135,4 +145,17 @@ pub fn evaluate_object(
     let config = session_config(&config)?;
     let object = objects::by_id(&config.object)?;
     Ok(evaluation::evaluate_object(&object, &config)?.into_ts()?)
+}
+
+/// Constants of the Table 1 protocol, so JS never writes them down.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, Tsify)]
+pub struct ProtocolInfo {
+    /// Picks at a fixed grasp for the Prior and Marginal columns (the paper's 10).
+    pub check_picks: u32,
+}
+
+/// The Table 1 protocol's constants: `{ check_picks: 10 }`.
+#[wasm_bindgen(js_name = protocolInfo)]
+pub fn protocol_info() -> Result<Ts<ProtocolInfo>, JsError> {
+    Ok(ProtocolInfo { check_picks: evaluation::CHECK_PICKS }.into_ts()?)
 }
