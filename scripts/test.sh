@@ -73,7 +73,7 @@ print_summary() {
   local line; for line in "${summary[@]}"; do echo "$line"; done
 }
 
-# Test targets per stage, from each file's gate: `#![cfg(target_arch = "wasm32")]` files (the wasm API, the
+# Test targets per stage, from each test crate's gate: `#![cfg(target_arch = "wasm32")]` files (the wasm API, the
 # browser smoke test) run only in wasm, `#![cfg(not(target_arch = "wasm32"))]` files (CLI, long physics runs)
 # only natively, the rest on both. tests/browser*.rs run in Chrome, the other wasm files under Node. The lib's
 # unit tests are plain #[test]s (native); the bin has none. So no runner is started on a target with no tests.
@@ -82,8 +82,11 @@ native_only() { grep -q '^#!\[cfg(not(target_arch = "wasm32"))\]' "$1"; }
 native_targets=(--lib)
 node_targets=()
 browser_targets=()
-for f in tests/*.rs; do
-  [ -e "$f" ] || continue
+# The test crates are Cargo.toml's [[test]] entries (autotests is off: the other files of tests/ are their
+# modules).
+test_roots=($(sed -n 's/^path = "\(tests\/[^"]*\.rs\)"$/\1/p' Cargo.toml))
+[ ${#test_roots[@]} -gt 0 ] || die "no [[test]] entries in Cargo.toml"
+for f in "${test_roots[@]}"; do
   name="$(basename "$f" .rs)"
   wasm_only "$f" || native_targets+=(--test "$name")
   case "$name" in

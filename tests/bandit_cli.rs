@@ -8,8 +8,7 @@ use std::path::PathBuf;
 use grasp_bandit::bandit::Params;
 use grasp_bandit::study::{run_study, StudyConfig};
 
-mod cli_support;
-use cli_support::{
+use crate::cli_support::{
     as_json, assert_bad_input, assert_io_failure, assert_produced_by, assert_usage_error, grasp_bandit,
     grasp_bandit_within, split_provenance, stdout_json, CHECK_LIMIT,
 };

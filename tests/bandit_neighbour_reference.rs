@@ -7,8 +7,7 @@ use grasp_bandit::bandit::reference::ReferenceNeighbourPcb;
 use grasp_bandit::bandit::{ArmGrid, Bandit, Kernel, NeighbourPcb, Params, Pcb};
 use proptest::prelude::*;
 
-mod bandit_support;
-use bandit_support::{params, prior};
+use crate::bandit_support::{params, prior};
 
 /// Log likelihood ratios from a few levels (0 included) and anywhere in [-3, 3].
 fn ratio() -> impl Strategy<Value = f64> {

@@ -5,8 +5,7 @@ use grasp_bandit::bandit::reference::ReferencePcb;
 use grasp_bandit::bandit::{Bandit, Params, Pcb};
 use proptest::prelude::*;
 
-mod bandit_support;
-use bandit_support::{params, prior};
+use crate::bandit_support::{params, prior};
 
 fn instance() -> impl Strategy<Value = (Params, Vec<f64>, Vec<bool>)> {
     (params(), 1usize..=2000, 0.0f64..1.0)

@@ -3,8 +3,7 @@
 #![cfg(not(target_arch = "wasm32"))]
 #![cfg(feature = "cli")]
 
-mod cli_support;
-use cli_support::{
+use crate::cli_support::{
     as_json, assert_bad_input, assert_io_failure, assert_produced_by, assert_usage_error, grasp_bandit,
     grasp_bandit_within, split_provenance, stdout_json, CHECK_LIMIT,
 };

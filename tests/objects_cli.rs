@@ -2,8 +2,7 @@
 #![cfg(not(target_arch = "wasm32"))]
 #![cfg(feature = "cli")]
 
-mod cli_support;
-use cli_support::{assert_produced_by, assert_usage_error, grasp_bandit, split_provenance, stdout_json};
+use crate::cli_support::{assert_produced_by, assert_usage_error, grasp_bandit, split_provenance, stdout_json};
 
 #[test]
 fn objects_json_lists_the_thirty_in_paper_order() {

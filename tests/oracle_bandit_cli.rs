@@ -4,8 +4,7 @@
 #![cfg(not(target_arch = "wasm32"))]
 #![cfg(feature = "cli")]
 
-mod cli_support;
-use cli_support::{assert_bad_input, assert_io_failure, assert_usage_error, grasp_bandit, stdout_json};
+use crate::cli_support::{assert_bad_input, assert_io_failure, assert_usage_error, grasp_bandit, stdout_json};
 use grasp_bandit::bandit::neighbour::DEVELOPMENT_OBJECTS;
 use grasp_bandit::bandit::{Algorithm, Kernel};
 use grasp_bandit::evaluation::oracle_bandit::{OracleBanditConfig, OracleBench, OracleMap, OracleMapJson};

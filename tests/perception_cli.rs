@@ -4,8 +4,7 @@
 
 use grasp_bandit::perception::{perceive_catalog_object, PerceptionSettings};
 
-mod cli_support;
-use cli_support::{
+use crate::cli_support::{
     assert_bad_input, assert_produced_by, assert_usage_error, grasp_bandit, split_provenance, stdout_json,
 };
 

@@ -1,12 +1,10 @@
 //! Bad input to the perception stages is a typed error, never a panic. Runs natively and under wasm.
 
-mod perception_support;
-
+use crate::perception_support::{part, standing_box};
 use grasp_bandit::depth::{parzen_depth_map, DepthError, DepthGrid, ParzenSettings};
 use grasp_bandit::objects::{Material, ObjectError, ObjectSpec, PartShape};
 use grasp_bandit::perception::{perceive, PerceptionError, PerceptionSettings};
 use grasp_bandit::scan::{raster_scan, Reading, ScanError, ScanSettings};
-use perception_support::{part, standing_box};
 use wasm_bindgen_test::wasm_bindgen_test;
 
 fn a_reading() -> Reading {

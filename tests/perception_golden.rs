@@ -2,12 +2,10 @@
 //! patterns and compared exactly, natively and under wasm (same bits on both targets).
 //!
 //! Regenerate (natively, after a deliberate change to the pipeline):
-//! `cargo test --test perception_golden -- --ignored regenerate_golden`
+//! `cargo test --test core perception_golden -- --ignored regenerate_golden`
 
-mod perception_support;
-
+use crate::perception_support::golden_object;
 use grasp_bandit::perception::{perceive, Perception, PerceptionSettings};
-use perception_support::golden_object;
 use serde::{Deserialize, Serialize};
 use wasm_bindgen_test::wasm_bindgen_test;
 

@@ -1,13 +1,11 @@
 //! The perception pipeline on objects of known shape: the model matches the geometry, the prior likes
 //! closing across ridges, transparent parts are not seen. Runs natively and under wasm.
 
-mod perception_support;
-
+use crate::perception_support::{golden_object, part, ridge, standing_box};
 use grasp_bandit::depth::{parzen_depth_map, ParzenSettings};
 use grasp_bandit::grasp::{cell_centre_m, GraspCell, GRID_CELLS, ORIENTATIONS};
 use grasp_bandit::perception::{perceive, PerceptionSettings};
 use grasp_bandit::scan::Reading;
-use perception_support::{golden_object, part, ridge, standing_box};
 use wasm_bindgen_test::wasm_bindgen_test;
 
 /// Farther than this from a box edge (in x or y) a model cell only sees readings of one side of the edge:

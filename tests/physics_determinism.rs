@@ -39,7 +39,7 @@ fn catalog_lines() -> Vec<String> {
         .collect()
 }
 
-/// Regenerate with `GOLDEN_UPDATE=1 cargo test --test physics_determinism` (natively).
+/// Regenerate with `GOLDEN_UPDATE=1 cargo test --test core physics_determinism` (natively).
 #[wasm_bindgen_test(unsupported = test)]
 fn every_object_simulates_identically_natively_and_in_wasm() {
     let lines = catalog_lines();

@@ -37,7 +37,7 @@ fn golden_records() -> Vec<TrialRecord> {
         .collect()
 }
 
-/// Regenerate with `GOLDEN_UPDATE=1 cargo test --test physics_trial golden` (natively).
+/// Regenerate with `GOLDEN_UPDATE=1 cargo test --test core physics_trial::golden` (natively).
 #[wasm_bindgen_test(unsupported = test)]
 fn golden_trials_are_reproduced_exactly() {
     let json = serde_json::to_string_pretty(&golden_records()).unwrap() + "\n";

@@ -3,7 +3,7 @@
 //! --json` prints the same fields after its `produced_by`, see tests/bandit_cli.rs).
 //!
 //! Regenerate (natively, after a deliberate change to the study):
-//! `cargo test --test study_golden -- --ignored regenerate_goldens`
+//! `cargo test --test core study_golden -- --ignored regenerate_goldens`
 
 use grasp_bandit::study::{run_study, Family, StudyConfig, PAPER20_ARMS};
 use wasm_bindgen_test::wasm_bindgen_test;
