@@ -91,11 +91,18 @@ async function checkMatchesCore(page) {
   return { ...row, ms, core: expected };
 }
 
-/** A new session on the ruler with seed 1 (it learns for a few dozen picks: its prior's favourite twists out), unanimated. */
-async function openRulerSeed1(page) {
+/**
+ * The ruler's seed for the tests that run to a decision: with it the ruler learns for 21 picks (its prior's
+ * favourite fails) and ends on another arm, so a Stop after a few picks lands before the decision and the
+ * check has two arms (`grasp-bandit table1 --seed 2 --objects ruler`).
+ */
+const RULER_SEED = 2;
+
+/** A new session on the ruler with RULER_SEED, unanimated. */
+async function openRuler(page) {
   await page.selectOption('#speed', '0');
   let sessions = await page.evaluate(() => window.__demo.sessions);
-  await page.$eval('#seed', (el) => { el.value = '1'; el.dispatchEvent(new Event('change')); });
+  await page.$eval('#seed', (el, seed) => { el.value = String(seed); el.dispatchEvent(new Event('change')); }, RULER_SEED);
   await page.waitForFunction((n) => window.__demo.sessions > n, sessions, { timeout: 60000 });
   sessions = await page.evaluate(() => window.__demo.sessions);
   await page.click('#object-grid button[data-id="ruler"]');
@@ -234,7 +241,7 @@ test('five single picks change the arm-state map and the log; the animation fram
 
 test('run to a decision, then the Prior vs Marginal check', async () => {
   const { page, errors } = desktop;
-  await openRulerSeed1(page);
+  await openRuler(page);
   const picksBefore = await page.evaluate(() => window.__demo.picks);
   const t0 = Date.now();
   await page.click('#btn-run');
@@ -273,7 +280,7 @@ test('run to a decision, then the Prior vs Marginal check', async () => {
 test('the truth map shows the object\'s oracle map with the prior\'s and the learned grasp', async () => {
   const { page, errors } = desktop;
   assert.ok(oracleFiles[FIRST_OBJECT], `data/oracle/ holds a map of the ${FIRST_OBJECT}, the object the page opens on`);
-  // The ruler with seed 1, decided in the test above.
+  // The ruler with RULER_SEED, decided in the test above.
   const decided = await page.evaluate(() => window.__demo.state.session.decision);
   assert.ok(decided, 'a decided session');
   assert.equal(await page.getAttribute('#truth-panel', 'data-state'), 'hidden', 'the truth waits to be revealed');
@@ -436,11 +443,11 @@ test('the check spread over a pool of workers gives the core\'s sequential Table
   const pooled = await openPage({ width: 1400, height: 1000 }, { cores: 8 });
   const { page, errors } = pooled;
   assert.equal(await page.evaluate(() => window.__demo.workers), 4, 'pool size for 8 cores');
-  await openRulerSeed1(page);
+  await openRuler(page);
   await page.click('#btn-run');
   await page.waitForSelector('#result-panel:not([hidden])', { timeout: RUN_TIMEOUT_MS });
   const row = await checkMatchesCore(page);
-  assert.notEqual(row.prior.arm, row.marginal.arm, 'the ruler with seed 1 has two arms to check');
+  assert.notEqual(row.prior.arm, row.marginal.arm, `the ruler with seed ${RULER_SEED} has two arms to check`);
   assert.equal(row.workers, 2, 'one worker per arm');
   figures.pooled_check_ms = row.ms;
   figures.pooled_check_workers = row.workers;
