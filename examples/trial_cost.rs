@@ -5,7 +5,10 @@
 //!
 //! ```sh
 //! cargo run --release --example trial_cost -- whiteout 882 1 30
+//! cargo run --release --example trial_cost -- whiteout 882 1 30 '{"timestep_s": 0.008333}'
 //! ```
+//!
+//! The optional last argument is a JSON object of trial settings (fields left out keep their defaults).
 //!
 //! Prints one line: trials, successes, simulated seconds per trial, milliseconds per trial in process and
 //! simulated seconds per wall second.
@@ -18,15 +21,21 @@ use std::time::Instant;
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let [object, arm, seed, trials] = args.as_slice() else {
-        eprintln!("usage: trial_cost OBJECT ARM SEED TRIALS");
-        std::process::exit(2);
+    let (object, arm, seed, trials, settings) = match args.as_slice() {
+        [object, arm, seed, trials] => (object, arm, seed, trials, TrialSettings::default()),
+        [object, arm, seed, trials, json] => {
+            (object, arm, seed, trials, serde_json::from_str(json).unwrap_or_else(|e| panic!("settings: {e}")))
+        }
+        _ => {
+            eprintln!("usage: trial_cost OBJECT ARM SEED TRIALS [SETTINGS_JSON]");
+            std::process::exit(2);
+        }
     };
     let object = by_id(object).unwrap_or_else(|e| panic!("{e}"));
     let grasp = GraspCell::from_arm(arm.parse().expect("arm")).unwrap_or_else(|e| panic!("{e}"));
     let (seed, trials): (u64, u64) = (seed.parse().expect("seed"), trials.parse().expect("trials"));
     let height_m = perceived_height_m(&object, seed, grasp).unwrap_or_else(|e| panic!("{e}"));
-    let settings = TrialSettings::default();
+    settings.validate().unwrap_or_else(|e| panic!("{e}"));
     let start = Instant::now();
     let records: Vec<_> =
         (0..trials).map(|i| pick(&object, grasp, height_m, &settings, seed + i, false).expect("trial")).collect();

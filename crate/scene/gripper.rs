@@ -1,10 +1,18 @@
 //! The Baxter electric parallel gripper: a kinematic palm (the wrist follows a planned trajectory) and two
-//! dynamic fingers on prismatic impulse joints, each driven by a velocity motor whose force limit is the grip.
+//! dynamic fingers that slide along the closing axis, each driven by a velocity motor whose force limit is
+//! the grip.
+//!
+//! Each finger slides on a joint that holds only its two translations across the closing axis; its
+//! rotations are locked on the body itself (rapier's `LockedAxes`, which zeroes the body's inverse inertia
+//! and costs nothing a step). That is a prismatic joint, because the palm only ever translates during a
+//! trial (it keeps the servo's yaw and never tilts), so a finger that cannot rotate keeps the palm's
+//! orientation. A `PrismaticJoint` would hold the three rotations with joint rows instead: its five locked
+//! rows were a third of a trial's cost, rebuilt and orthogonalised every substep (docs/benchmarks.md).
 //!
 //! Every dimension comes from Rethink Robotics' description of the gripper (`RethinkRobotics/baxter_common`,
 //! `rethink_ee_description/urdf/electric_gripper/`; docs/physics.md has the table):
 //!
-//! - each finger is a prismatic joint travelling 0 to 20.833 mm (`rethink_electric_gripper.xacro`), the two
+//! - each finger slides on a prismatic joint travelling 0 to 20.833 mm (`rethink_electric_gripper.xacro`), the two
 //!   mirrored, in slots 9.5 mm apart: the finger frame sits `(slot - 1) * 9.5 mm - 11 mm` from the centre;
 //! - the `standard_narrow` finger puts its tip 17.25 mm outward of its frame and 75 mm down
 //!   (`fingers/standard_narrow.xacro`); its plate (10 mm wide, 13.5 mm thick) runs behind the tip;
@@ -224,7 +232,8 @@ impl Gripper {
             // The finger body's frame is at the pad's centre.
             let local = Vector::new(side * open_offset, 0.0, half_h);
             let finger_pose = palm_pose * Pose::from_translation(local);
-            let body = world.bodies.insert(RigidBodyBuilder::dynamic().pose(finger_pose));
+            // Rotations locked on the body, translations across the closing axis by the joint (module doc).
+            let body = world.bodies.insert(RigidBodyBuilder::dynamic().pose(finger_pose).lock_rotations());
             let pad = match spec.pad {
                 PadKind::Rubber => ColliderBuilder::cuboid(half_t, spec.pad_width_m / 2.0, half_h)
                     .friction(HARD_SURFACE_FRICTION)
@@ -252,12 +261,15 @@ impl Gripper {
             }
             // Joint coordinate = distance of the finger's centre from the palm's axis, along the outward
             // direction of this finger: closing decreases it for both fingers.
-            let joint = PrismaticJointBuilder::new(Vector::new(side, 0.0, 0.0))
+            let axis = Vector::new(side, 0.0, 0.0);
+            let joint = GenericJointBuilder::new(JointAxesMask::LIN_Y | JointAxesMask::LIN_Z)
+                .local_axis1(axis)
+                .local_axis2(axis)
                 .local_anchor1(Vector::new(0.0, 0.0, half_h))
                 .local_anchor2(Vector::ZERO)
-                .limits([closed_offset, open_offset])
-                .motor_velocity(0.0, MOTOR_FACTOR)
-                .motor_max_force(0.0)
+                .limits(JointAxis::LinX, [closed_offset, open_offset])
+                .motor_velocity(JointAxis::LinX, 0.0, MOTOR_FACTOR)
+                .motor_max_force(JointAxis::LinX, 0.0)
                 .contacts_enabled(false);
             joints[i] = world.impulse_joints.insert(palm_body, body, joint, true);
             fingers[i] = body;
@@ -265,8 +277,13 @@ impl Gripper {
         Self { spec: *spec, palm: palm_body, fingers, finger_colliders, plate_colliders, palm_collider, joints }
     }
 
-    /// Sets where the kinematic palm must be at the end of the next step.
+    /// Sets where the kinematic palm must be at the end of the next step. Invariant: the palm translates
+    /// only, `palm.closing_rad` stays the one it was inserted with (the fingers cannot rotate: module doc).
     pub fn set_palm_target(&self, world: &mut PhysicsWorld, palm: PalmPose) {
+        debug_assert!(
+            world.bodies[self.palm].rotation().dot(palm.pose().rotation).abs() > 1.0 - 1e-6,
+            "the palm may only translate during a trial"
+        );
         world.bodies[self.palm].set_next_kinematic_position(palm.pose());
     }
 

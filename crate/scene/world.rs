@@ -25,10 +25,14 @@ pub struct SceneSettings {
     pub contact_frequency_hz: f32,
     /// Damping ratio of contact constraints (1 = critical: no bounce, no sink).
     pub contact_damping_ratio: f32,
-    /// Gap below which two colliders get (speculative) contact constraints, metres: rapier's default,
-    /// 0.02. Most of a step's cost is these constraints (docs/benchmarks.md): the fingers open 8-9 mm from
-    /// an object's sides and the palm 4 mm above it carry ten of them. 5 mm halves the cost but changes
-    /// the records (a rim grasp of the red bowl held 27 of 30 times instead of 17), so the default stays.
+    /// Gap below which two colliders get (speculative) contact constraints, metres. 5 mm, not rapier's
+    /// default 0.02 (sized for metre-scale game bodies): a speculative contact only has to catch what
+    /// closes the gap within one step, and nothing in a trial approaches faster than about 1.2 m/s
+    /// (5 mm per 1/240 s step: the shake peaks at 0.58 m/s, a part dropped from the 10 cm lift reaches
+    /// 1.4 m/s only as it lands on the thick table). Each speculative manifold costs 3-4 us a step, and
+    /// with 2 cm the open fingers 8-9 mm from an object's sides and the palm 4 mm above it carried ten
+    /// of them: 5 mm cuts a trial's cost by about a fifth (docs/benchmarks.md). It changes the records
+    /// (the red bowl's rim at arm 852 held 27 of 30 instead of 17); Table 1 stays within its intervals.
     pub prediction_distance_m: f32,
 }
 
@@ -39,7 +43,7 @@ impl Default for SceneSettings {
             solver_iterations: 6,
             contact_frequency_hz: 300.0,
             contact_damping_ratio: 1.0,
-            prediction_distance_m: 0.02,
+            prediction_distance_m: 0.005,
         }
     }
 }
