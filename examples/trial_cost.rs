@@ -11,7 +11,7 @@
 //! The optional last argument is a JSON object of trial settings (fields left out keep their defaults).
 //!
 //! Prints one line: trials, successes, simulated seconds per trial, milliseconds per trial in process and
-//! simulated seconds per wall second.
+//! simulated seconds per wall second, then how the failures ended (stage/reason: count).
 
 use grasp_bandit::grasp::GraspCell;
 use grasp_bandit::objects::by_id;
@@ -55,4 +55,13 @@ fn main() {
         1e3 * wall_s / n,
         simulated_s / wall_s
     );
+    let mut ends = std::collections::BTreeMap::<String, usize>::new();
+    for r in records.iter().filter(|r| !r.success) {
+        let reason = r.reason.map_or("none", |f| f.name());
+        *ends.entry(format!("{}/{}", r.stage.name(), reason)).or_default() += 1;
+    }
+    if !ends.is_empty() {
+        let ends: Vec<String> = ends.iter().map(|(end, n)| format!("{end}: {n}")).collect();
+        println!("  failures: {}", ends.join(", "));
+    }
 }

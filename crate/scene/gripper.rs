@@ -194,8 +194,19 @@ pub struct Gripper {
 /// metre its travel differs from the other finger's. The real fingers are geared to one another (the right
 /// finger joint `mimic`s the left with multiplier -1, `rethink_electric_gripper.xacro`), so the object
 /// cannot push the pair sideways; here each finger's velocity motor corrects towards the mirror of the
-/// other, within v / gain = 1 mm at 0.1 m/s, and gains above the step rate (240/s) would overshoot.
+/// other, within v / gain = 1 mm at 0.1 m/s. The correction acts once a step: both fingers move towards
+/// each other's mirror, so a free pair's difference `e` becomes `e (1 - 2 gain dt)` a step, which
+/// overshoots for `2 gain dt > 1` and grows for `2 gain dt > 2` (at 1/60 s the fingers rattled the
+/// object out of the grip during the shake: measured). [`symmetry_gain_per_s`] caps the gain at what the
+/// step can realise.
 const SYMMETRY_GAIN_PER_S: f32 = 100.0;
+
+/// The symmetry gain a step of `dt_s` seconds can realise: [`SYMMETRY_GAIN_PER_S`], at most `1 / (2 dt)`,
+/// the gain that removes a free pair's difference in one step (so the gain holds at 1/240 s and is capped
+/// from 1/200 s up).
+fn symmetry_gain_per_s(dt_s: f32) -> f32 {
+    SYMMETRY_GAIN_PER_S.min(0.5 / dt_s)
+}
 
 /// A velocity motor gain far above rapier's default: the stall force of an acceleration-based motor is
 /// finger mass x factor x speed error, so with the default factor a 30 g finger at 0.1 m/s stalls at a few
@@ -295,9 +306,10 @@ impl Gripper {
             FingerCommand::Open { force_n } => (self.spec.finger_speed_m_s, force_n),
         };
         let travel = self.travel_m(world);
+        let gain = symmetry_gain_per_s(world.integration_parameters.dt);
         for (i, (joint, finger)) in self.joints.iter().zip(self.fingers).enumerate() {
             let mirror_error_m = travel[1 - i] - travel[i];
-            let target = velocity + SYMMETRY_GAIN_PER_S * mirror_error_m;
+            let target = velocity + gain * mirror_error_m;
             if let Some(j) = world.impulse_joints.get_mut(*joint, true) {
                 j.data.set_motor_velocity(JointAxis::LinX, target, MOTOR_FACTOR);
                 j.data.set_motor_max_force(JointAxis::LinX, force);
