@@ -62,6 +62,15 @@ pub const DESCENT_STOP_FORCE_N: f32 = 5.0;
 pub const RESET_DISPLACEMENT_M: f32 = 0.02;
 pub const RESET_ROTATION_RAD: f32 = 0.35;
 
+/// Time over which the guarded descent reads the wrist's force, seconds: a step's contact impulse over
+/// at most this long. A fingertip landing on a light object (a bowl's rim) gives it one impulse `J`,
+/// resolved within a step whatever the step's length, so the step's mean force `J / dt` falls as the
+/// step grows: at 1/120 s the red bowl's rim tipped 0.3 rad under a finger reading 1-4 N a step and the
+/// palm went 15 mm further down than at 1/240 s (measured). Reading `J` over a fixed time keeps the
+/// landing on the rim a stop at any step; a sustained push then reads `dt / FORCE_SENSING_S` times high
+/// at longer steps, which stops a descent at most a step earlier on a rigid contact. 1/240 s, the step
+/// the guard was tuned at, so records at that step are unchanged.
+const FORCE_SENSING_S: f32 = 1.0 / 240.0;
 /// How far the wrist backs off after the guarded descent stopped on contact, metres.
 const DESCENT_BACK_OFF_M: f32 = 0.003;
 /// Speed of the guarded descent, m/s (an assumption, as before issue 11). Slower than the arm's pace below:
@@ -345,7 +354,8 @@ impl<'a> Pick<'a> {
 
     /// Follows `m` until the gripper presses down on something; true if it stopped on contact.
     fn follow_guarded(&mut self, m: Move) -> bool {
-        self.follow_until(m, |scene| scene.gripper_vertical_contact_force_n() > DESCENT_STOP_FORCE_N)
+        let sensing_s = self.settings.timestep_s.min(FORCE_SENSING_S);
+        self.follow_until(m, |scene| scene.gripper_vertical_contact_impulse_n_s() / sensing_s > DESCENT_STOP_FORCE_N)
     }
 
     /// Follows `m` until `stop` holds for the scene, then stays where it is; true if it stopped early.
