@@ -168,15 +168,9 @@ impl Scene {
     }
 
     /// Magnitude of the vertical contact force the object and the table push on the gripper (fingers and
-    /// palm) with, newtons: the last step's [`Self::gripper_vertical_contact_impulse_n_s`] over the step.
+    /// palm) with, newtons (from the last step's contact impulses): what the wrist's force sensing feels.
     pub fn gripper_vertical_contact_force_n(&self) -> f32 {
-        self.gripper_vertical_contact_impulse_n_s() / self.world.integration_parameters.dt
-    }
-
-    /// Sum of the magnitudes of the vertical contact impulses the object and the table gave the gripper
-    /// (fingers and palm) during the last step, newton-seconds (rapier's `total_impulse` is the sum over
-    /// the step's substeps).
-    pub fn gripper_vertical_contact_impulse_n_s(&self) -> f32 {
+        let dt = self.world.integration_parameters.dt;
         let mut impulse_z = 0.0;
         let g = &self.gripper;
         let plates = g.plate_colliders.iter().flatten().copied();
@@ -185,7 +179,7 @@ impl Scene {
                 impulse_z += pair.total_impulse().z.abs();
             }
         }
-        impulse_z
+        impulse_z / dt
     }
 }
 

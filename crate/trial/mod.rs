@@ -62,15 +62,16 @@ pub const DESCENT_STOP_FORCE_N: f32 = 5.0;
 pub const RESET_DISPLACEMENT_M: f32 = 0.02;
 pub const RESET_ROTATION_RAD: f32 = 0.35;
 
-/// Time over which the guarded descent reads the wrist's force, seconds: a step's contact impulse over
-/// at most this long. A fingertip landing on a light object (a bowl's rim) gives it one impulse `J`,
-/// resolved within a step whatever the step's length, so the step's mean force `J / dt` falls as the
-/// step grows: at 1/120 s the red bowl's rim tipped 0.3 rad under a finger reading 1-4 N a step and the
-/// palm went 15 mm further down than at 1/240 s (measured). Reading `J` over a fixed time keeps the
-/// landing on the rim a stop at any step; a sustained push then reads `dt / FORCE_SENSING_S` times high
-/// at longer steps, which stops a descent at most a step earlier on a rigid contact. 1/240 s, the step
-/// the guard was tuned at, so records at that step are unchanged.
-const FORCE_SENSING_S: f32 = 1.0 / 240.0;
+/// Longest step of a guarded move (the descent that stops on contact, the lowering that stops when the
+/// object touches the table), seconds: the stop is checked between steps, so the palm overshoots the
+/// contact by up to a step's travel, and a contact force read as a step's impulse over the step falls as
+/// the step grows (a fingertip landing on a light rim gives it one impulse, resolved within a step).
+/// Measured at 1/60 s: the mug's descent stopped 5 mm lower than at 1/240 s and the backed-off palm still
+/// pressed it with hundreds of newtons; at 1/120 s the red bowl's rim tipped 0.3 rad under a finger
+/// reading 1-4 N a step and the palm went 15 mm lower. So a guarded move splits each step into
+/// `round(dt / GUARDED_STEP_S)` equal steps: the guard behaves as at 1/240 s, the step it was tuned at
+/// (at which nothing changes), whatever the trial's step.
+const GUARDED_STEP_S: f32 = 1.0 / 240.0;
 /// How far the wrist backs off after the guarded descent stopped on contact, metres.
 const DESCENT_BACK_OFF_M: f32 = 0.003;
 /// Speed of the guarded descent, m/s (an assumption, as before issue 11). Slower than the arm's pace below:
@@ -191,7 +192,10 @@ struct Pick<'a> {
     palm: PalmPose,
     frames: Option<Vec<PoseFrame>>,
     sample_every: usize,
+    /// Time simulated, in guarded steps (a step of the trial's timestep is `guard_split` of them).
     steps: usize,
+    /// How many guarded steps a step of the trial's timestep makes: `round(dt / GUARDED_STEP_S)`, at least 1.
+    guard_split: usize,
     /// Health of the simulation, sampled with the poses (see the record's fields of the same names).
     lowest_object_m: f32,
     max_finger_drift_m: f32,
@@ -227,6 +231,7 @@ impl<'a> Pick<'a> {
             frames: record.then(Vec::new),
             sample_every,
             steps: 0,
+            guard_split: ((settings.timestep_s / GUARDED_STEP_S).round() as usize).max(1),
             lowest_object_m: f32::INFINITY,
             max_finger_drift_m: 0.0,
         };
@@ -335,12 +340,19 @@ impl<'a> Pick<'a> {
             && self.scene.object_bottom_m() > LIFTED_CLEARANCE_M
     }
 
+    /// One step of the trial's timestep.
     fn step(&mut self, palm: PalmPose) {
+        self.step_ticks(palm, self.guard_split);
+    }
+
+    /// One step of the world's current timestep, `ticks` guarded steps long (the unit of `steps`).
+    fn step_ticks(&mut self, palm: PalmPose, ticks: usize) {
         self.scene.gripper.set_palm_target(&mut self.scene.world, palm);
         self.scene.step();
         self.palm = palm;
-        self.steps += 1;
-        if self.steps % self.sample_every == 0 {
+        let before = self.steps / (self.sample_every * self.guard_split);
+        self.steps += ticks;
+        if self.steps / (self.sample_every * self.guard_split) != before {
             self.sample();
         }
     }
@@ -354,20 +366,26 @@ impl<'a> Pick<'a> {
 
     /// Follows `m` until the gripper presses down on something; true if it stopped on contact.
     fn follow_guarded(&mut self, m: Move) -> bool {
-        let sensing_s = self.settings.timestep_s.min(FORCE_SENSING_S);
-        self.follow_until(m, |scene| scene.gripper_vertical_contact_impulse_n_s() / sensing_s > DESCENT_STOP_FORCE_N)
+        self.follow_until(m, |scene| scene.gripper_vertical_contact_force_n() > DESCENT_STOP_FORCE_N)
     }
 
     /// Follows `m` until `stop` holds for the scene, then stays where it is; true if it stopped early.
+    /// Steps of at most about [`GUARDED_STEP_S`].
     fn follow_until(&mut self, m: Move, stop: impl Fn(&Scene) -> bool) -> bool {
-        let n = m.steps(self.settings.timestep_s);
+        let split = self.guard_split;
+        let dt = self.settings.timestep_s / split as f32;
+        self.scene.world.integration_parameters.dt = dt;
+        let n = m.steps(dt);
+        let mut stopped = false;
         for i in 1..=n {
             if stop(&self.scene) {
-                return true;
+                stopped = true;
+                break;
             }
-            self.step(m.at(i as f32 * m.duration_s / n as f32));
+            self.step_ticks(m.at(i as f32 * m.duration_s / n as f32), 1);
         }
-        false
+        self.scene.world.integration_parameters.dt = self.settings.timestep_s;
+        stopped
     }
 
     fn hold(&mut self, duration_s: f32) {
