@@ -105,3 +105,20 @@ fn triangle_block_holds_only_on_faces_parallel_to_the_fingers() {
     assert!(parallel >= 4, "parallel faces held only {parallel}/20");
     assert!(sloped <= 1 && diagonal <= 1, "sloped faces held {sloped}/20, diagonal {diagonal}/20");
 }
+
+/// A longer step gives the outcomes of the default 1/240 s (docs/physics.md, "Step length"): at 1/60 s with
+/// 8 substeps the finger symmetry correction is capped at what a step can realise (uncapped, the fingers
+/// rattled the whiteout and the garlic press out in the shake: 0 of 20), and the guarded descent still
+/// steps at 1/240 s (checked once per 1/60 s step it stopped 5 mm lower on the mug's rim and pressed it).
+#[test]
+fn a_sixtieth_of_a_second_step_holds_what_the_default_step_holds() {
+    let long = TrialSettings { timestep_s: 1.0 / 60.0, solver_iterations: 8, ..TrialSettings::default() };
+    for (object, ix, iy, o) in [("whiteout", 10, 10, 2), ("garlic-press", 10, 10, 2), ("mug", 9, 5, 2)] {
+        let default = successes(&run(object, ix, iy, o));
+        let at_60_hz = successes(&run_with(object, ix, iy, o, &long));
+        assert!(
+            default >= 18 && at_60_hz.abs_diff(default) <= 2,
+            "{object} ({ix}, {iy}, {o}): {default} of {TRIALS} held at 1/240 s, {at_60_hz} at 1/60 s"
+        );
+    }
+}
