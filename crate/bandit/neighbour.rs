@@ -95,10 +95,10 @@ impl Kernel {
     /// (docs/learner.md, "Parameters"), rounded to two digits. `grasp-bandit oracle-bandit --objects
     /// brush,shoe,blue-salt-shaker,mug,wooden-train,icosahedron --fit-kernel` reproduces them.
     pub const DEFAULT: Kernel = Kernel {
-        along: LogLikelihoodRatios { success: 2.10, failure: -1.85 },
-        across: LogLikelihoodRatios { success: 2.06, failure: -1.31 },
-        oblique: LogLikelihoodRatios { success: 2.06, failure: -1.39 },
-        turned: LogLikelihoodRatios { success: 1.72, failure: -1.13 },
+        along: LogLikelihoodRatios { success: 2.12, failure: -2.08 },
+        across: LogLikelihoodRatios { success: 2.13, failure: -1.38 },
+        oblique: LogLikelihoodRatios { success: 2.10, failure: -1.47 },
+        turned: LogLikelihoodRatios { success: 1.72, failure: -1.16 },
     };
 
     /// The same ratios in every relation.
