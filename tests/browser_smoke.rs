@@ -21,6 +21,6 @@ fn runs_in_a_browser_window() {
 fn errors_are_js_errors_in_the_browser() {
     let err = JsValue::from(wasm::arm_to_grasp(5000.0.into()).unwrap_err());
     let err: js_sys::Error = err.dyn_into().expect("a JS Error");
-    assert!(String::from(err.message()).contains("out of range"));
+    assert_eq!(String::from(err.message()), "arm must be a whole number from 0 to 1763, got 5000");
     assert_eq!(wasm::grasp_to_arm(0.0.into(), 0.0.into(), 1.0.into()).unwrap(), 1);
 }

@@ -47,15 +47,18 @@ fn arm_mapping_round_trips() {
 #[wasm_bindgen_test]
 fn bad_input_throws_errors_and_the_module_survives() {
     let cases: Vec<(Result<(), JsError>, &str)> = vec![
-        (wasm::arm_to_grasp(num(-1.0)).map(drop), "arm must be a whole number >= 0, got -1"),
-        (wasm::arm_to_grasp(num(1.5)).map(drop), "arm must be a whole number >= 0, got 1.5"),
-        (wasm::arm_to_grasp(num(f64::NAN)).map(drop), "arm must be a whole number >= 0, got NaN"),
-        (wasm::arm_to_grasp(JsValue::from_str("5")).map(drop), "arm must be a whole number >= 0, got \"5\""),
-        (wasm::arm_to_grasp(JsValue::UNDEFINED).map(drop), "arm must be a whole number >= 0, got undefined"),
-        (wasm::arm_to_grasp(num(1764.0)).map(drop), "arm id 1764 is out of range"),
-        (wasm::grasp_to_arm(num(21.0), num(0.0), num(0.0)).map(drop), "cell (21, 0) is outside"),
-        (wasm::grasp_to_arm(num(0.0), num(-3.0), num(0.0)).map(drop), "iy must be a whole number >= 0, got -3"),
-        (wasm::grasp_to_arm(num(0.0), num(0.0), num(4.0)).map(drop), "orientation 4 is out of range"),
+        (wasm::arm_to_grasp(num(-1.0)).map(drop), "arm must be a whole number from 0 to 1763, got -1"),
+        (wasm::arm_to_grasp(num(1.5)).map(drop), "arm must be a whole number from 0 to 1763, got 1.5"),
+        (wasm::arm_to_grasp(num(f64::NAN)).map(drop), "arm must be a whole number from 0 to 1763, got NaN"),
+        (wasm::arm_to_grasp(JsValue::from_str("5")).map(drop), "arm must be a whole number from 0 to 1763, got \"5\""),
+        (wasm::arm_to_grasp(JsValue::UNDEFINED).map(drop), "arm must be a whole number from 0 to 1763, got undefined"),
+        (wasm::arm_to_grasp(num(1764.0)).map(drop), "arm must be a whole number from 0 to 1763, got 1764"),
+        (wasm::grasp_to_arm(num(21.0), num(0.0), num(0.0)).map(drop), "ix must be a whole number from 0 to 20, got 21"),
+        (wasm::grasp_to_arm(num(0.0), num(-3.0), num(0.0)).map(drop), "iy must be a whole number from 0 to 20, got -3"),
+        (
+            wasm::grasp_to_arm(num(0.0), num(0.0), num(4.0)).map(drop),
+            "orientation must be a whole number from 0 to 3, got 4",
+        ),
     ];
     for (result, expected) in cases {
         let msg = message(result.expect_err(expected));
@@ -75,7 +78,7 @@ fn every_entry_point_rejects_bad_input_and_the_module_still_works() {
     };
     let cases: Vec<(Result<(), JsError>, &str)> = vec![
         (wasm::policy_table(js(r#""table please""#)).map(drop), "request must be an object, got \"table please\""),
-        (wasm::policy_table(js(r#"{"k": 2}"#)).map(drop), "parameter k = 2"),
+        (wasm::policy_table(js(r#"{"k": 2}"#)).map(drop), "request.k must be in (0, 1), got 2"),
         (wasm::policy_table(js(r#"{"kk": 0.5}"#)).map(drop), "request has no field \"kk\"; its fields are k,"),
         (wasm::replay(js(r#"{"algorithm": "pcb"}"#)).map(drop), "request.prior must be given (it has no default)"),
         (wasm::replay(JsValue::UNDEFINED).map(drop), "request must be an object with prior and outcomes"),
@@ -84,13 +87,13 @@ fn every_entry_point_rejects_bad_input_and_the_module_still_works() {
             wasm::replay(js(r#"{"prior":[0.5,"x"],"outcomes":[[1],[0]]}"#)).map(drop),
             "request.prior[1] must be a number",
         ),
-        (new("greedy", "{}", "[0.5]", num(0.0)), "unknown algorithm \"greedy\""),
+        (new("greedy", "{}", "[0.5]", num(0.0)), "algorithm must be one of \"pcb\", \"ocb\","),
         (
             BanditSession::new(num(3.0), JsValue::UNDEFINED, js("[0.5]"), JsValue::UNDEFINED).map(drop),
             "algorithm must be a string, got 3",
         ),
-        (new("pcb", "{}", "[0.5, -2]", num(0.0)), "prior of arm 1"),
-        (new("pcb", "{}", "[]", num(0.0)), "at least one arm"),
+        (new("pcb", "{}", "[0.5, -2]", num(0.0)), "prior[1] must be finite and in [0, 1], got -2"),
+        (new("pcb", "{}", "[]", num(0.0)), "prior must hold at least one arm, got an empty array"),
         (new("pcb", "{}", r#"[0.5, "high"]"#, num(0.0)), "prior[1] must be a number, got \"high\""),
         (new("pcb", "{}", "{}", num(0.0)), "prior must be an array of numbers"),
         (new("pcb", "{}", "[0.5]", num(-1.0)), "seed must be a whole number >= 0"),
@@ -101,7 +104,7 @@ fn every_entry_point_rejects_bad_input_and_the_module_still_works() {
         (session.observe(num(-1.0), true.into()), "arm must be a whole number from 0 to 2, got -1"),
         (session.observe(num(first as f64), JsValue::from_str("yes")), "success must be true or false, got \"yes\""),
         (session.arm(num(3.0)).map(drop), "arm must be a whole number from 0 to 2, got 3"),
-        (wasm::run_study(js(r#"{"runs": 0}"#), JsValue::UNDEFINED).map(drop), "at least one run"),
+        (wasm::run_study(js(r#"{"runs": 0}"#), JsValue::UNDEFINED).map(drop), "config.runs must be at least 1, got 0"),
         (
             wasm::run_study(js(r#"{"runs": -5}"#), JsValue::UNDEFINED).map(drop),
             "config.runs must be a whole number from 0 to",
@@ -111,13 +114,16 @@ fn every_entry_point_rejects_bad_input_and_the_module_still_works() {
             r#"one of "paper20", "uniform50""#,
         ),
         (wasm::run_study(js(r#"{"runs": 1}"#), num(5.0)).map(drop), "progress must be a function, got 5"),
-        (wasm::scan("no-such-object".into(), num(1.0)).map(drop), "no-such-object"),
+        (wasm::scan("no-such-object".into(), num(1.0)).map(drop), "objectId must be one of \"brush\","),
         (wasm::scan(JsValue::UNDEFINED, num(1.0)).map(drop), "objectId must be a string, got undefined"),
         (wasm::scan("ruler".into(), num(0.5)).map(drop), "seed must be a whole number >= 0"),
-        (wasm::pick_trial("no-such-object".into(), num(0.0), num(1.0)).map(drop), "no-such-object"),
-        (wasm::pick_trial("ruler".into(), num(1764.0), num(1.0)).map(drop), "arm id 1764 is out of range"),
+        (wasm::pick_trial("no-such-object".into(), num(0.0), num(1.0)).map(drop), "got \"no-such-object\""),
+        (
+            wasm::pick_trial("ruler".into(), num(1764.0), num(1.0)).map(drop),
+            "arm must be a whole number from 0 to 1763",
+        ),
         (wasm::pick_many("ruler".into(), num(882.0), num(1.0), num(1.5)).map(drop), "trials must be a whole number"),
-        (wasm::object_spec("no-such-object".into()).map(drop), "no-such-object"),
+        (wasm::object_spec("no-such-object".into()).map(drop), "id must be one of \"brush\","),
         (wasm::object_spec(JsValue::UNDEFINED).map(drop), "id must be a string, got undefined"),
     ];
     for (result, expected) in cases {

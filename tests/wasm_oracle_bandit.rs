@@ -45,7 +45,8 @@ fn message(err: wasm_bindgen::JsError) -> String {
 fn the_js_entry_point_is_the_core() {
     let r = request(&["ruler", "triangle-block"], 3);
     let expected = oracle_bandit::oracle_bandit(&r, &mut |_, _| {}).unwrap();
-    let report: OracleBanditReport = js_oracle_bandit(r.into_ts().unwrap().into(), None).unwrap().to_rust().unwrap();
+    let report: OracleBanditReport =
+        js_oracle_bandit(r.into_ts().unwrap().into(), JsValue::UNDEFINED).unwrap().to_rust().unwrap();
     assert_eq!(report, expected);
     assert_eq!(report.algorithms[1].algorithm, Algorithm::NeighbourPcb);
 }
@@ -53,12 +54,13 @@ fn the_js_entry_point_is_the_core() {
 #[wasm_bindgen_test]
 fn bad_requests_throw_and_the_module_still_works() {
     let one = request(&["ruler"], 3);
-    assert!(
-        message(js_oracle_bandit(one.into_ts().unwrap().into(), None).err().unwrap()).contains("at least two objects")
-    );
+    assert!(message(js_oracle_bandit(one.into_ts().unwrap().into(), JsValue::UNDEFINED).err().unwrap())
+        .contains("at least two objects"));
     let bad_runs = request(&["ruler", "triangle-block"], 1);
-    assert!(message(js_oracle_bandit(bad_runs.into_ts().unwrap().into(), None).err().unwrap()).contains("runs = 1"));
-    assert!(js_oracle_bandit(request(&["ruler", "triangle-block"], 2).into_ts().unwrap().into(), None).is_ok());
+    assert!(message(js_oracle_bandit(bad_runs.into_ts().unwrap().into(), JsValue::UNDEFINED).err().unwrap())
+        .contains("request.config.runs must be from 2 to"));
+    assert!(js_oracle_bandit(request(&["ruler", "triangle-block"], 2).into_ts().unwrap().into(), JsValue::UNDEFINED)
+        .is_ok());
 }
 
 fn core_bench(r: &OracleBanditRequest) -> OracleBench {
@@ -124,7 +126,10 @@ fn bad_sessions_throw() {
     let err = |object: &str, algorithm: &str, run: JsValue| {
         message(js.session(object.into(), algorithm.into(), run).err().unwrap())
     };
-    assert!(err("mug", "pcb", 0.into()).contains("has no map in this bench; its objects are triangle-block, ruler"));
+    assert_eq!(
+        err("mug", "pcb", 0.into()),
+        r#"object must be one of "triangle-block", "ruler" (the objects of this bench), got "mug""#
+    );
     assert!(err("ruler", "greedy", 0.into()).contains("greedy"));
     assert!(err("ruler", "pcb", (-1).into()).contains("run"));
     assert!(js.session("ruler".into(), "pcb".into(), 1.into()).is_ok());
@@ -137,6 +142,7 @@ fn bad_maps_throw_in_js_words() {
     assert_eq!(bad(JsValue::from(42)), "map must be an object, got 42");
     assert_eq!(bad(parse(r#"{"object": "ruler"}"#)), "map.rates must be given, got undefined");
     assert_eq!(bad(parse(r#"{"object": 1, "rates": {}}"#)), "map.object must be a string, got 1");
+    assert_eq!(bad(parse(r#"{"object": "ruler", "rates": 5}"#)), "map.rates must be an object, got 5");
     assert_eq!(bad(parse(r#"{"object": "ruler", "rates": {"0": "x"}}"#)), r#"map.rates.0 must be a number, got "x""#);
     assert!(bad(parse(r#"{"object": "ruler", "rates": {}}"#)).contains("it has no arms"));
     assert!(bad(parse(r#"{"object": "ruler", "rates": {"0": 1.5}}"#)).contains("rate 1.5 of arm 0"));

@@ -25,23 +25,28 @@ fn num(v: f64) -> JsValue {
 #[wasm_bindgen_test]
 fn bad_session_input_throws_and_the_module_still_works() {
     let err = |r: Result<LearningSession, JsError>| message(r.err().expect("must throw"));
-    assert!(err(LearningSession::new(js(r#"{"object": "teapot"}"#))).contains("unknown object id `teapot`"));
+    let teapot = err(LearningSession::new(js(r#"{"object": "teapot"}"#)));
+    assert!(teapot.starts_with(r#"config.object must be one of "brush", "#) && teapot.ends_with(r#", got "teapot""#));
     assert_eq!(
         err(LearningSession::new(js(r#"{"object": "ruler", "algorithm": "greedy"}"#))),
         r#"config.algorithm must be one of "pcb", "ocb", "ocb-tight", "thompson", "uniform", "hdoc", "neighbour-pcb", got "greedy""#
     );
     assert!(err(LearningSession::new(js(r#"{"seed": -3}"#))).starts_with("config.seed must be a whole number >= 0"));
-    assert!(err(LearningSession::new(js(r#"{"params": {"k": 1.5}}"#))).contains("k = 1.5"));
+    assert_eq!(
+        err(LearningSession::new(js(r#"{"params": {"k": 1.5}}"#))),
+        "config.params.k must be in (0, 1), got 1.5"
+    );
     assert!(err(LearningSession::new(js(r#"{"trial": {"servo_noise": 0}}"#)))
         .starts_with(r#"config.trial has no field "servo_noise"; its fields are servo_noise_m,"#));
     assert_eq!(err(LearningSession::new(js(r#"{"trial": 5}"#))), "config.trial must be an object, got 5");
-    assert!(message(wasm::object_spec("teapot".into()).err().unwrap()).contains("unknown object id"));
+    assert!(message(wasm::object_spec("teapot".into()).err().unwrap()).ends_with(r#", got "teapot""#));
     let row = wasm::evaluate_object(js(r#"{"object": "teapot", "seed": 1}"#));
-    assert!(message(row.err().unwrap()).contains("unknown object id"));
+    assert!(message(row.err().unwrap()).starts_with("config.object must be one of"));
 
     let mut session = LearningSession::new(js(r#"{"object": "whiteout", "seed": 4}"#)).unwrap();
-    assert!(
-        message(session.check_arm(num(1764.0), num(1.0), JsValue::UNDEFINED).err().unwrap()).contains("arm id 1764")
+    assert_eq!(
+        message(session.check_arm(num(1764.0), num(1.0), JsValue::UNDEFINED).err().unwrap()),
+        "arm must be a whole number from 0 to 1763, got 1764"
     );
     assert!(message(session.check_arm(num(3.0), num(-1.0), JsValue::UNDEFINED).err().unwrap())
         .contains("picks must be a whole number"));

@@ -51,7 +51,7 @@ pub enum BanditError {
     Parameter { name: &'static str, value: f64, expected: &'static str },
     #[error("there must be at least one arm")]
     NoArms,
-    #[error("prior of arm {arm} is {value}, must be finite and in [0, 1]")]
+    #[error("prior of arm {arm} is {value}, {}", params::PRIOR_RULE)]
     Prior { arm: usize, value: f64 },
     #[error("arm {arm} was observed but {}", due_arm(.expected))]
     UnexpectedArm { arm: usize, expected: Option<usize> },

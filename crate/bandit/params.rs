@@ -63,6 +63,9 @@ pub(crate) fn check_open_unit(name: &'static str, value: f64) -> Result<(), Band
     }
 }
 
+/// What every prior entry must be (the message of [`BanditError::Prior`]).
+pub const PRIOR_RULE: &str = "must be finite and in [0, 1]";
+
 /// A prior must be non-empty with every entry finite and in [0, 1].
 pub fn validate_prior(prior: &[f64]) -> Result<(), BanditError> {
     if prior.is_empty() {

@@ -42,7 +42,7 @@ impl DepthGrid {
             return Err(DepthError::InvalidSetting {
                 name: "grid.cells",
                 value: self.cells as f64,
-                reason: "must be odd and in 1..=4001",
+                reason: "must be odd, from 1 to 4001",
             });
         }
         if !(self.cell_m.is_finite() && self.cell_m > 0.0) {
@@ -107,7 +107,7 @@ impl ParzenSettings {
             return Err(DepthError::InvalidSetting {
                 name: "cut_cells",
                 value: self.cut_cells as f64,
-                reason: "must be smaller than the grid",
+                reason: "must be smaller than grid.cells",
             });
         }
         Ok(())

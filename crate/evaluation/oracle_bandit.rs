@@ -50,7 +50,7 @@ pub enum OracleBanditError {
     DuplicateObject(String),
     #[error("no oracle maps given")]
     NoMaps,
-    #[error("runs = {0} must be in 2..={MAX_RUNS} (an interval needs two runs)")]
+    #[error("runs = {0} must be from 2 to {MAX_RUNS} (an interval needs two runs)")]
     Runs(u32),
     #[error("no algorithms given")]
     NoAlgorithms,
@@ -117,7 +117,7 @@ impl OracleMap {
         let mut covered = vec![false; ARM_COUNT];
         for (arm, rate) in rates {
             if arm >= ARM_COUNT {
-                return Err(bad(format!("arm {arm} is out of range (0..{ARM_COUNT})")));
+                return Err(bad(format!("arm {arm} is out of range (0 to {})", ARM_COUNT - 1)));
             }
             if !(rate.is_finite() && (0.0..=1.0).contains(&rate)) {
                 return Err(bad(format!("rate {rate} of arm {arm} must be in [0, 1]")));
@@ -139,7 +139,7 @@ impl OracleMap {
         // The covered arms lie in the block by construction: as many as it has means all of them.
         if arms.len() != grid.arm_count() {
             return Err(bad(format!(
-                "its {} arms do not fill the cells ({x0}..={x1}) x ({y0}..={y1}) in all 4 orientations",
+                "its {} arms do not fill the cells ix {x0} to {x1}, iy {y0} to {y1} in all 4 orientations",
                 arms.len()
             )));
         }

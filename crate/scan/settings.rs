@@ -83,7 +83,7 @@ impl ScanSettings {
             return bad(
                 "speed_m_per_s",
                 self.speed_m_per_s,
-                "with this rate and line spacing the sweep takes over 2 million readings",
+                "must be high enough for a sweep of at most 2 million readings at this rate and line spacing",
             );
         }
         Ok(())

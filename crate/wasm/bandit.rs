@@ -1,9 +1,12 @@
 //! Bandits from JS: `policyTable`, `replay`, and the stepped [`BanditSession`] over [`crate::bandit`]; the
 //! per-arm arrays of a bandit ([`successes`], ...) for both sessions.
 
+use super::checks::Given;
 use super::defaults::ConfigDefaults;
 use super::input;
-use crate::bandit::{self, Algorithm, ArmState, Bandit, Decision, Outcome, Params, PolicyTable, ReplayResponse};
+use crate::bandit::{
+    self, validate_prior, Algorithm, ArmState, Bandit, Decision, Outcome, Params, PolicyTable, ReplayResponse,
+};
 use tsify::{Ts, Tsify};
 use wasm_bindgen::prelude::*;
 
@@ -13,8 +16,9 @@ use wasm_bindgen::prelude::*;
 pub fn policy_table(
     #[wasm_bindgen(unchecked_optional_param_type = "PartialConfig<PolicyRequest>")] request: JsValue,
 ) -> Result<Ts<PolicyTable>, JsError> {
+    let given = Given::new("request", &request);
     let request = input::config("request", &request, &ConfigDefaults::default().policy, &[])?;
-    Ok(bandit::policy_table(&request)?.into_ts()?)
+    Ok(given.check(bandit::policy_table(&request))?.into_ts()?)
 }
 
 /// Runs an algorithm on recorded outcomes (docs/cli.md `replay`): the same request and answer as the CLI.
@@ -26,8 +30,11 @@ pub fn replay(
     )]
     request: JsValue,
 ) -> Result<Ts<ReplayResponse>, JsError> {
+    let given = Given::new("request", &request);
     let defaults = ConfigDefaults::default().replay.request();
     let request = input::config("request", &request, &defaults, &["prior", "outcomes"])?;
+    given.field("params").check(request.params.validate())?;
+    given.field("prior").check(validate_prior(&request.prior))?;
     Ok(bandit::replay(&request)?.into_ts()?)
 }
 
@@ -57,9 +64,13 @@ impl BanditSession {
         #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] prior: JsValue,
         #[wasm_bindgen(unchecked_optional_param_type = "number | bigint")] seed: JsValue,
     ) -> Result<BanditSession, JsError> {
-        let algorithm: Algorithm = input::string("algorithm", &algorithm)?.parse()?;
+        let algorithm: Algorithm = input::named("algorithm", &algorithm)?;
+        let given_params = Given::new("params", &params);
         let params = input::config("params", &params, &ConfigDefaults::default().params, &[])?;
+        given_params.check(params.validate())?;
+        let given_prior = Given::new("prior", &prior);
         let prior = input::numbers("prior", &prior)?;
+        given_prior.check(validate_prior(&prior))?;
         let seed = input::seed("seed", &seed, true)?;
         let bandit = algorithm.start(&params, &prior, seed)?;
         Ok(BanditSession { algorithm, bandit })

@@ -23,5 +23,5 @@ pub fn object_ids() -> Vec<String> {
 pub fn object_spec(
     #[wasm_bindgen(unchecked_param_type = "string")] id: JsValue,
 ) -> Result<Ts<objects::ObjectSpec>, JsError> {
-    Ok(objects::by_id(&input::string("id", &id)?)?.into_ts()?)
+    Ok(input::object("id", &id)?.into_ts()?)
 }

@@ -3,6 +3,7 @@
 //! a JS test checks the list).
 
 use crate::bandit::{Algorithm, Params, PolicyRequest, ReplayRequest};
+use crate::evaluation::oracle_bandit::OracleBanditConfig;
 use crate::session::SessionConfig;
 use crate::study::StudyConfig;
 use serde::{Deserialize, Serialize};
@@ -30,6 +31,8 @@ pub struct ConfigDefaults {
     pub session: SessionConfig,
     /// `replay(request)`.
     pub replay: ReplayDefaults,
+    /// `config` of `oracleBandit(request)` and `new OracleBench(request)`.
+    pub oracle: OracleBanditConfig,
 }
 
 impl Default for ConfigDefaults {
@@ -40,6 +43,7 @@ impl Default for ConfigDefaults {
             policy: PolicyRequest::default(),
             session: SessionConfig::default(),
             replay: ReplayDefaults { algorithm: Algorithm::Pcb, params: Params::PAPER, seed: 0 },
+            oracle: OracleBanditConfig::default(),
         }
     }
 }
@@ -57,7 +61,7 @@ impl ReplayDefaults {
     }
 }
 
-/// The default of every config argument: `{ params, study, policy, session, replay }`. A field left out of
+/// The default of every config argument: `{ params, study, policy, session, replay, oracle }`. A field left out of
 /// a config takes the value here.
 #[wasm_bindgen(js_name = configDefaults)]
 pub fn config_defaults() -> Result<Ts<ConfigDefaults>, JsError> {

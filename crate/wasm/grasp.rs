@@ -60,12 +60,10 @@ pub fn grid_info() -> Result<Ts<GridInfo>, JsError> {
     Ok(info.into_ts()?)
 }
 
-/// The cell, orientation and gripper pose of arm `arm` (0..1764).
+/// The cell, orientation and gripper pose of arm `arm` (0 to 1763).
 #[wasm_bindgen(js_name = armToGrasp)]
 pub fn arm_to_grasp(#[wasm_bindgen(unchecked_param_type = "number")] arm: JsValue) -> Result<Ts<ArmGrasp>, JsError> {
-    // Range is the core's check; this one only refuses what is not a whole non-negative number.
-    let arm = input::whole("arm", &arm)?;
-    Ok(ArmGrasp::from(GraspCell::from_arm(arm)?).into_ts()?)
+    Ok(ArmGrasp::from(GraspCell::from_arm(input::arm("arm", &arm)?)?).into_ts()?)
 }
 
 /// The arm id of cell (`ix`, `iy`) with orientation `orientation`.
@@ -75,8 +73,9 @@ pub fn grasp_to_arm(
     #[wasm_bindgen(unchecked_param_type = "number")] iy: JsValue,
     #[wasm_bindgen(unchecked_param_type = "number")] orientation: JsValue,
 ) -> Result<usize, JsError> {
-    let ix = input::whole("ix", &ix)?;
-    let iy = input::whole("iy", &iy)?;
-    let orientation = input::whole("orientation", &orientation)?;
+    // The ranges of the core's grid, said in JS words; the core checks them again.
+    let ix = input::index("ix", &ix, grasp::GRID_CELLS)?;
+    let iy = input::index("iy", &iy, grasp::GRID_CELLS)?;
+    let orientation = input::index("orientation", &orientation, grasp::ORIENTATIONS)?;
     Ok(GraspCell::new(ix, iy, orientation)?.arm())
 }

@@ -5,8 +5,11 @@
 //! 4294967295.) Core errors (thiserror enums) become JS `Error`s through `JsError: From<E: Error>`.
 //!
 //! Config objects take JS's habits: any field may be left out or `undefined` and takes its default
-//! ([`config`]); nested objects likewise.
+//! ([`config`]); nested objects likewise. The core's range checks of a config answer at the JS field too
+//! ([`super::checks`]).
 
+use crate::grasp::ARM_COUNT;
+use crate::objects::{self, ObjectError, ObjectSpec};
 use js_sys::{Array, ArrayBuffer, BigInt, Float32Array, Float64Array, Function, Object, Reflect};
 use serde::de::DeserializeOwned;
 use serde::Serialize;
@@ -22,6 +25,9 @@ pub enum InputError {
     /// A field the object does not have: without this error a typo would silently keep the default.
     #[error("{name} has no field {field}; its fields are {fields}")]
     UnknownField { name: String, field: String, fields: String },
+    /// A field a core check refused, with the core's rule (`must be in (0, 1)`).
+    #[error("{name} {rule}, got {got}")]
+    Refused { name: String, rule: String, got: String },
 }
 
 impl InputError {
@@ -69,7 +75,7 @@ pub(crate) fn describe(value: &JsValue) -> String {
     } else if value.is_bigint() {
         format!("{}n", String::from(BigInt::unchecked_from_js_ref(value).to_string(10).unwrap_or_default()))
     } else if Array::is_array(value) {
-        "an array".into()
+        if value.unchecked_ref::<Array>().length() == 0 { "an empty array" } else { "an array" }.into()
     } else if value.is_function() {
         "a function".into()
     } else if value.is_symbol() {
@@ -87,6 +93,31 @@ pub(crate) fn describe(value: &JsValue) -> String {
 /// A string argument.
 pub(crate) fn string(name: &str, value: &JsValue) -> Result<String, InputError> {
     value.as_string().ok_or_else(|| InputError::invalid(name, "a string", value))
+}
+
+/// A catalog object by its id (one of `objectIds()`).
+pub(crate) fn object(name: &str, value: &JsValue) -> Result<ObjectSpec, JsError> {
+    objects::by_id(&string(name, value)?).map_err(|e| match e {
+        ObjectError::UnknownId { known, .. } => {
+            InputError::invalid(name, one_of(known.iter().map(String::as_str)), value).into()
+        }
+        e => e.into(),
+    })
+}
+
+/// A string naming one value of the enum `T` by its JSON name (an algorithm, `"pcb"`).
+pub(crate) fn named<T: DeserializeOwned>(name: &str, value: &JsValue) -> Result<T, InputError> {
+    string(name, value)?;
+    deserialize(name, value)
+}
+
+/// `one of "a", "b"` (or just `"a"`): the names a value may take, as messages list them.
+pub(crate) fn one_of<'a>(names: impl IntoIterator<Item = &'a str>) -> String {
+    let names: Vec<String> = names.into_iter().map(|n| format!("\"{n}\"")).collect();
+    match names.as_slice() {
+        [one] => one.clone(),
+        _ => format!("one of {}", names.join(", ")),
+    }
 }
 
 /// A boolean argument; `undefined` is `default` when one is given.
@@ -113,6 +144,11 @@ pub(crate) fn index(name: &str, value: &JsValue, len: usize) -> Result<usize, In
         Some(v) if v.fract() == 0.0 && v >= 0.0 && v < len as f64 => Ok(v as usize),
         _ => Err(InputError::invalid(name, format!("a whole number from 0 to {}", len.saturating_sub(1)), value)),
     }
+}
+
+/// A grasp arm id, 0 to [`ARM_COUNT`] - 1 (the core checks it again, in its own words).
+pub(crate) fn arm(name: &str, value: &JsValue) -> Result<usize, InputError> {
+    index(name, value, ARM_COUNT)
 }
 
 /// What a seed may be, said once for every seed argument.
@@ -152,12 +188,45 @@ pub(crate) fn numbers(name: &str, value: &JsValue) -> Result<Vec<f64>, InputErro
         .collect()
 }
 
-/// An optional callback.
-pub(crate) fn callback(name: &str, value: &JsValue) -> Result<Option<Function>, InputError> {
-    if value.is_undefined() || value.is_null() {
-        Ok(None)
-    } else {
-        value.dyn_ref::<Function>().cloned().map(Some).ok_or_else(|| InputError::invalid(name, "a function", value))
+/// An optional progress callback `progress(done, total)`, called by a long computation between its steps.
+/// A callback that throws is not called again, and [`Progress::finish`] makes what it threw the error of the
+/// whole call.
+pub(crate) struct Progress {
+    callback: Option<Function>,
+    thrown: Option<JsValue>,
+}
+
+impl Progress {
+    /// The argument `name`: `undefined`, `null` or a function.
+    pub(crate) fn new(name: &str, value: &JsValue) -> Result<Progress, InputError> {
+        let callback = if value.is_undefined() || value.is_null() {
+            None
+        } else {
+            Some(value.dyn_ref::<Function>().cloned().ok_or_else(|| InputError::invalid(name, "a function", value))?)
+        };
+        Ok(Progress { callback, thrown: None })
+    }
+
+    /// Reports `done` of `total`, unless the callback has thrown before.
+    pub(crate) fn call(&mut self, done: impl Into<JsValue>, total: impl Into<JsValue>) {
+        if let (Some(f), None) = (&self.callback, &self.thrown) {
+            if let Err(e) = f.call2(&JsValue::NULL, &done.into(), &total.into()) {
+                self.thrown = Some(e);
+            }
+        }
+    }
+
+    /// `Ok` unless the callback threw: then an `Error` with what it threw (an `Error`'s message, another
+    /// value as `describe` writes it).
+    pub(crate) fn finish(self) -> Result<(), JsError> {
+        match self.thrown {
+            None => Ok(()),
+            Some(e) => {
+                let what =
+                    e.dyn_ref::<js_sys::Error>().map(|e| String::from(e.message())).unwrap_or_else(|| describe(&e));
+                Err(JsError::new(&format!("the progress callback threw: {what}")))
+            }
+        }
     }
 }
 
@@ -217,8 +286,39 @@ fn deserialize<T: DeserializeOwned>(name: &str, value: &JsValue) -> Result<T, In
             };
         }
         let got = value_at(value, e.path());
-        InputError::Invalid { name: at, expected: expected_in_js(message), got: describe(&got) }
+        let expected = match message.strip_prefix("invalid length ").and_then(|m| m.split_once(", expected 1")) {
+            // serde-wasm-bindgen reads an enum given as an object only if it has one field, the variant's
+            // name (`{ fixed: ... }`); for another object it says no more than that it expected 1 field.
+            Some((_, "")) => variant_names::<T>(value, e.path()).unwrap_or_else(|| "a string".into()),
+            _ => expected_in_js(message),
+        };
+        InputError::Invalid { name: at, expected, got: describe(&got) }
     })
+}
+
+/// The names of the enum at `path` in `value` (`one of "rubber", "hard_round"`), from serde's answer for a
+/// string that names no variant put in its place; `None` if serde says something else.
+fn variant_names<T: DeserializeOwned>(value: &JsValue, path: &serde_path_to_error::Path) -> Option<String> {
+    let segments: Vec<&serde_path_to_error::Segment> = path.iter().collect();
+    let probe = with_value_at(value, &segments, JsValue::from_str(""))?;
+    let e = serde_path_to_error::deserialize::<_, T>(serde_wasm_bindgen::Deserializer::from(probe)).err()?;
+    let message = e.inner().to_string();
+    (e.path().to_string() == path.to_string() && message.contains("unknown variant")).then(|| expected_in_js(&message))
+}
+
+/// A copy of `root` with the value at `path` replaced by `replacement`: the objects and arrays along the path
+/// are copied (the caller's stay as they are), the rest is shared. `None` for a path serde could not name.
+fn with_value_at(root: &JsValue, path: &[&serde_path_to_error::Segment], replacement: JsValue) -> Option<JsValue> {
+    let Some((first, rest)) = path.split_first() else { return Some(replacement) };
+    let key = segment_key(first)?;
+    let copy: JsValue = if Array::is_array(root) {
+        Array::from(root).into()
+    } else {
+        Object::assign(&Object::new(), as_object(root)).into()
+    };
+    let inner = with_value_at(&field_of(root, &key), rest, replacement)?;
+    Reflect::set(&copy, &key, &inner).ok()?;
+    Some(copy)
 }
 
 /// `value` laid over the object `base`: every field of `value` that is not `undefined` replaces `base`'s,
@@ -285,9 +385,9 @@ fn js_type(default: &JsValue) -> &'static str {
     }
 }
 
-/// `object[key]`, `undefined` when `object` is no object or the getter throws.
-fn field_of(object: &JsValue, key: &JsValue) -> JsValue {
-    if object.is_object() {
+/// `object[key]`, `undefined` when `object` is no object (or function) or the getter throws.
+pub(crate) fn field_of(object: &JsValue, key: &JsValue) -> JsValue {
+    if object.is_object() || object.is_function() {
         Reflect::get(object, key).unwrap_or(JsValue::UNDEFINED)
     } else {
         JsValue::UNDEFINED
@@ -299,22 +399,33 @@ fn as_object(value: &JsValue) -> &Object {
     value.unchecked_ref()
 }
 
-/// An object with named fields: not `null`, an array, a typed array or a function.
+/// An object with named fields: not `null`, an array, a typed array, a function, or a `Map` or `Set` (whose
+/// entries are no fields: a config given as a `Map` would silently be the default).
 fn is_record(value: &JsValue) -> bool {
-    value.is_object() && !Array::is_array(value) && !ArrayBuffer::is_view(value) && !value.is_function()
+    value.is_object()
+        && !Array::is_array(value)
+        && !ArrayBuffer::is_view(value)
+        && !value.is_function()
+        && !value.is_instance_of::<js_sys::Map>()
+        && !value.is_instance_of::<js_sys::Set>()
 }
 
 /// The value at a serde path (`params.k`, `prior[3]`) in a JS object.
 fn value_at(root: &JsValue, path: &serde_path_to_error::Path) -> JsValue {
-    use serde_path_to_error::Segment;
-    path.iter().fold(root.clone(), |v, segment| {
-        let key = match segment {
-            Segment::Seq { index } => JsValue::from(*index as u32),
-            Segment::Map { key } | Segment::Enum { variant: key } => JsValue::from_str(key),
-            Segment::Unknown => return v,
-        };
-        field_of(&v, &key)
+    path.iter().fold(root.clone(), |v, segment| match segment_key(segment) {
+        Some(key) => field_of(&v, &key),
+        None => v,
     })
+}
+
+/// The JS key of one step of a serde path: an index or a field name.
+fn segment_key(segment: &serde_path_to_error::Segment) -> Option<JsValue> {
+    use serde_path_to_error::Segment;
+    match segment {
+        Segment::Seq { index } => Some(JsValue::from(*index as u32)),
+        Segment::Map { key } | Segment::Enum { variant: key } => Some(JsValue::from_str(key)),
+        Segment::Unknown => None,
+    }
 }
 
 /// What serde expected, in JS words. serde's messages end in "expected X" where X is a Rust type (`u32`,
@@ -323,6 +434,8 @@ fn expected_in_js(message: &str) -> String {
     let expected = match message.rsplit_once("expected ") {
         Some((_, e)) => e.trim(),
         None if message.contains("BigInt") => "u64",
+        // A map (`rates`) given a primitive: serde-wasm-bindgen asks it for an iterator first, and JS throws.
+        None if message.contains("Reflect.get called on non-object") => "a map",
         None => return message.to_owned(),
     };
     let whole = |max: u64| format!("a whole number from 0 to {max}");
@@ -337,13 +450,7 @@ fn expected_in_js(message: &str) -> String {
         "a boolean" => "true or false".into(),
         e if e.starts_with("struct ") || e.starts_with("a map") => "an object".into(),
         e if e.starts_with("enum ") || e.ends_with("identifier") => "a string".into(),
-        e if e.starts_with("one of ") || e.starts_with('`') => {
-            let names: Vec<String> = e.split('`').skip(1).step_by(2).map(|n| format!("\"{n}\"")).collect();
-            match names.as_slice() {
-                [one] => one.clone(),
-                _ => format!("one of {}", names.join(", ")),
-            }
-        }
+        e if e.starts_with("one of ") || e.starts_with('`') => one_of(e.split('`').skip(1).step_by(2)),
         e if e.starts_with("an array of length ") || e.starts_with("a tuple of size ") => {
             format!("an array of {} items", e.rsplit(' ').next().unwrap_or("?"))
         }

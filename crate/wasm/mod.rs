@@ -10,17 +10,20 @@
 //!   missing string and silently coerce `"5"`, `-1` or `1.5` into a valid-looking number;
 //! - config objects are partial: omitted fields take the defaults of the core's `Default` impls
 //!   ([`input::config`]), typed `PartialConfig<T>` in the `.d.ts`;
+//! - the core's range checks of a config answer at the JS field they refuse ([`checks`]);
 //! - records go back as plain JS objects through serde-wasm-bindgen, typed in the generated `.d.ts` by
 //!   tsify's `Ts<T>`.
 //!
 //! The package entries (npm/, copied by scripts/package-pkg.mjs) add what only JS can: instantiating the
-//! module, and the "this session was freed" error for a method called after `free()`.
+//! module, and the "this BanditSession was freed" error for a method called after `free()` (npm/freed.mjs:
+//! the glue would pass Rust a null pointer, which Rust can only report as such).
 //!
 //! Record field names are the CLI's JSON names (snake_case), so a wasm result and `grasp-bandit ... --json`
 //! can be compared as they are. Function and class names are camelCase for JS.
 
 mod bandit;
 mod catalog;
+mod checks;
 mod defaults;
 mod grasp;
 mod input;

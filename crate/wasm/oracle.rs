@@ -5,6 +5,8 @@
 //! `data/oracle/*.json` files): embedded, each would add about 7 KiB gzipped to the package, some 200 KiB for
 //! all 30, more than the room left under its 900 KiB budget (docs/learner.md, "In wasm").
 
+use super::checks::Given;
+use super::defaults::ConfigDefaults;
 use super::input;
 use crate::bandit::{Algorithm, Bandit, Decision, Outcome, Posterior};
 use crate::evaluation::oracle_bandit::{
@@ -24,39 +26,35 @@ use wasm_bindgen::prelude::*;
 pub fn oracle_bandit(
     #[wasm_bindgen(unchecked_param_type = "PartialConfig<OracleBanditRequest> & Pick<OracleBanditRequest, \"maps\">")]
     request: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "((done: number, total: number) => void) | undefined")] progress: Option<
-        js_sys::Function,
-    >,
+    #[wasm_bindgen(unchecked_optional_param_type = "(done: number, total: number) => void")] progress: JsValue,
 ) -> Result<Ts<OracleBanditReport>, JsError> {
     let request = request_of(&request)?;
-    let mut thrown: Option<JsValue> = None;
-    let report = oracle_bandit::oracle_bandit(&request, &mut |done, total| {
-        if let (Some(f), None) = (&progress, &thrown) {
-            if let Err(e) = f.call2(&JsValue::NULL, &done.into(), &total.into()) {
-                thrown = Some(e);
-            }
-        }
-    })?;
-    if let Some(e) = thrown {
-        let message =
-            e.dyn_ref::<js_sys::Error>().map(|e| String::from(e.message())).unwrap_or_else(|| format!("{e:?}"));
-        return Err(JsError::new(&format!("the progress callback threw: {message}")));
-    }
+    let mut progress = input::Progress::new("progress", &progress)?;
+    let report = oracle_bandit::oracle_bandit(&request, &mut |done, total| progress.call(done, total))?;
+    progress.finish()?;
     Ok(report.into_ts()?)
 }
 
 /// A request from JS: `maps` required (the parsed files, each read for its `object` and `rates`), `config`
-/// optional and any field of it left out taking the default's.
-fn request_of(value: &JsValue) -> Result<OracleBanditRequest, input::InputError> {
-    let defaults = OracleBanditRequest { maps: Vec::new(), config: OracleBanditConfig::default() };
-    input::config("request", value, &defaults, &["maps"])
+/// optional and any field of it left out taking the default's; the core's checks of the config answer at
+/// the JS field, and each map's object must be in the catalog.
+fn request_of(value: &JsValue) -> Result<OracleBanditRequest, JsError> {
+    let defaults = OracleBanditRequest { maps: Vec::new(), config: ConfigDefaults::default().oracle };
+    let request: OracleBanditRequest = input::config("request", value, &defaults, &["maps"])?;
+    let config = Given::new("request", value).field("config");
+    config.field("params").check(request.config.params.validate())?;
+    config.check(request.config.validate())?;
+    for (i, map) in request.maps.iter().enumerate() {
+        input::object(&format!("request.maps[{i}].object"), &JsValue::from_str(&map.object))?;
+    }
+    Ok(request)
 }
 
 /// The default configuration: PCB, Neighbour PCB, OCB, Thompson and HDoC, 200 runs per object, held-out
 /// kernels, the paper's parameters.
 #[wasm_bindgen(js_name = defaultOracleBanditConfig)]
 pub fn default_oracle_bandit_config() -> Result<Ts<OracleBanditConfig>, JsError> {
-    Ok(OracleBanditConfig::default().into_ts()?)
+    Ok(ConfigDefaults::default().oracle.into_ts()?)
 }
 
 /// An oracle map as the page draws it: by grasp arm id (all 1764), the measured rate (0 where the map has
@@ -129,14 +127,14 @@ impl JsOracleBench {
         #[wasm_bindgen(unchecked_param_type = "number")] run: JsValue,
     ) -> Result<OracleSession, JsError> {
         let id = input::string("object", &object)?;
-        let algorithm: Algorithm = input::string("algorithm", &algorithm)?.parse()?;
+        let algorithm: Algorithm = input::named("algorithm", &algorithm)?;
         // `whole` caps at u32::MAX.
         let run = u32::try_from(input::whole("run", &run)?).unwrap_or(u32::MAX);
-        let index = self.inner.object_index(&id).ok_or_else(|| {
-            JsError::new(&format!(
-                "object {id:?} has no map in this bench; its objects are {}",
-                self.objects().join(", ")
-            ))
+        let objects = self.objects();
+        let index = self.inner.object_index(&id).ok_or_else(|| input::InputError::Invalid {
+            name: "object".into(),
+            expected: format!("{} (the objects of this bench)", input::one_of(objects.iter().map(String::as_str))),
+            got: input::describe(&object),
         })?;
         let inner = self.inner.session(index, algorithm, run)?.into_owned();
         Ok(OracleSession { algorithm, inner })

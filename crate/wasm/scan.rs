@@ -2,7 +2,6 @@
 //! typed arrays for drawing and the CLI's JSON document for comparison.
 
 use super::input;
-use crate::objects;
 use crate::perception::{self, Perception, PerceptionSettings, ScanReport};
 use tsify::{Ts, Tsify};
 use wasm_bindgen::prelude::*;
@@ -20,7 +19,7 @@ pub fn scan(
     #[wasm_bindgen(js_name = objectId, unchecked_param_type = "string")] object_id: JsValue,
     #[wasm_bindgen(unchecked_param_type = "number | bigint")] seed: JsValue,
 ) -> Result<Scan, JsError> {
-    let object = objects::by_id(&input::string("objectId", &object_id)?)?;
+    let object = input::object("objectId", &object_id)?;
     let perception = perception::perceive(&object, &PerceptionSettings::default(), input::seed("seed", &seed, false)?)?;
     Ok(Scan { perception })
 }

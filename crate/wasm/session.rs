@@ -2,21 +2,29 @@
 //! then one simulated training pick per `step()` until the bandit decides), and `evaluateObject` over the
 //! Table 1 protocol.
 
+use super::checks::Given;
 use super::defaults::ConfigDefaults;
 use super::scan::Scan;
 use super::{bandit, input};
 use crate::bandit::{Decision, Outcome, Posterior};
 use crate::evaluation::{self, ObjectResult};
-use crate::objects;
+use crate::objects::ObjectSpec;
 use crate::session::{self, CheckRound, PickEvent, SessionConfig};
 use crate::trial::Count;
 use serde::{Deserialize, Serialize};
 use tsify::{Ts, Tsify};
 use wasm_bindgen::prelude::*;
 
-/// A session config from JS: any field may be left out and takes [`SessionConfig::default`]'s.
-fn session_config(config: &JsValue) -> Result<SessionConfig, input::InputError> {
-    input::config("config", config, &ConfigDefaults::default().session, &[])
+/// A session config from JS and its object: any field may be left out and takes
+/// [`SessionConfig::default`]'s; the core's checks answer at the JS field.
+fn session_config(value: &JsValue) -> Result<(SessionConfig, ObjectSpec), JsError> {
+    let config = input::config("config", value, &ConfigDefaults::default().session, &[])?;
+    let given = Given::new("config", value);
+    given.field("params").check(config.params.validate())?;
+    given.field("perception").check(config.perception.validate())?;
+    given.field("trial").check(config.trial.validate())?;
+    let object = input::object("config.object", &JsValue::from_str(&config.object))?;
+    Ok((config, object))
 }
 
 /// A running learning session on one catalog object.
@@ -33,7 +41,7 @@ impl LearningSession {
     pub fn new(
         #[wasm_bindgen(unchecked_optional_param_type = "PartialConfig<SessionConfig>")] config: JsValue,
     ) -> Result<LearningSession, JsError> {
-        Ok(LearningSession { inner: session::LearningSession::new(session_config(&config)?)? })
+        Ok(LearningSession { inner: session::LearningSession::new(session_config(&config)?.0)? })
     }
 
     /// One training pick: the arm the bandit chose, the simulated trial (with poses over time when
@@ -127,7 +135,7 @@ impl LearningSession {
         #[wasm_bindgen(unchecked_param_type = "number")] picks: JsValue,
         #[wasm_bindgen(unchecked_param_type = "boolean | undefined")] marginal: JsValue,
     ) -> Result<Ts<Count>, JsError> {
-        let arm = input::whole("arm", &arm)?;
+        let arm = input::arm("arm", &arm)?;
         // `whole` caps at u32::MAX.
         let picks = u32::try_from(input::whole("picks", &picks)?).unwrap_or(u32::MAX);
         let round =
@@ -142,8 +150,7 @@ impl LearningSession {
 pub fn evaluate_object(
     #[wasm_bindgen(unchecked_optional_param_type = "PartialConfig<SessionConfig>")] config: JsValue,
 ) -> Result<Ts<ObjectResult>, JsError> {
-    let config = session_config(&config)?;
-    let object = objects::by_id(&config.object)?;
+    let (config, object) = session_config(&config)?;
     Ok(evaluation::evaluate_object(&object, &config)?.into_ts()?)
 }
 

@@ -1,5 +1,6 @@
 //! The simulation study from JS: `runStudy(config, progress)` over [`crate::study::run_study`].
 
+use super::checks::Given;
 use super::defaults::ConfigDefaults;
 use super::input;
 use crate::study::{self, StudyConfig, StudyReport};
@@ -15,21 +16,13 @@ pub fn run_study(
     #[wasm_bindgen(unchecked_optional_param_type = "PartialConfig<StudyConfig>")] config: JsValue,
     #[wasm_bindgen(unchecked_optional_param_type = "(done: number, total: number) => void")] progress: JsValue,
 ) -> Result<Ts<StudyReport>, JsError> {
+    let given = Given::new("config", &config);
     let config = input::config("config", &config, &ConfigDefaults::default().study, &[])?;
-    let progress = input::callback("progress", &progress)?;
-    let mut thrown: Option<JsValue> = None;
-    let report = study::run_study(&config, |done, total| {
-        if let (Some(f), None) = (&progress, &thrown) {
-            if let Err(e) = f.call2(&JsValue::NULL, &done.into(), &total.into()) {
-                thrown = Some(e);
-            }
-        }
-    })?;
-    if let Some(e) = thrown {
-        let message =
-            e.dyn_ref::<js_sys::Error>().map(|e| String::from(e.message())).unwrap_or_else(|| input::describe(&e));
-        return Err(JsError::new(&format!("the progress callback threw: {message}")));
-    }
+    given.field("params").check(config.params.validate())?;
+    given.check(config.validate())?;
+    let mut progress = input::Progress::new("progress", &progress)?;
+    let report = study::run_study(&config, |done, total| progress.call(done, total))?;
+    progress.finish()?;
     // A seed above 2^53 - 1 (given as a BigInt) is no exact Number: the report gives it back as a BigInt.
     let serializer = serde_wasm_bindgen::Serializer::new()
         .serialize_large_number_types_as_bigints(report.seed > input::MAX_SAFE_INTEGER as u64);

@@ -2,7 +2,7 @@
 
 use super::input;
 use crate::grasp::GraspCell;
-use crate::objects::{self, ObjectSpec};
+use crate::objects::ObjectSpec;
 use crate::session::perceived_height_m;
 use crate::trial::{self, PickReport, TrialRecord, TrialSettings};
 use tsify::{Ts, Tsify};
@@ -10,8 +10,8 @@ use wasm_bindgen::prelude::*;
 
 /// The object and grasp of a pick.
 fn object_and_grasp(object_id: &JsValue, arm: &JsValue) -> Result<(ObjectSpec, GraspCell), JsError> {
-    let object = objects::by_id(&input::string("objectId", object_id)?)?;
-    Ok((object, GraspCell::from_arm(input::whole("arm", arm)?)?))
+    let object = input::object("objectId", object_id)?;
+    Ok((object, GraspCell::from_arm(input::arm("arm", arm)?)?))
 }
 
 /// One simulated pick of object `objectId` at arm `arm` (default trial settings, at the height the scan of

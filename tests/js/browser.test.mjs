@@ -46,7 +46,7 @@ test("the demo page loads without errors and the package runs in it", async () =
     session.free();
     return out;
   });
-  assert.deepEqual(result, { arms: 1764, arm: 0, pulls: 1, thrown: "arm must be a whole number >= 0, got -1" });
+  assert.deepEqual(result, { arms: 1764, arm: 0, pulls: 1, thrown: "arm must be a whole number from 0 to 1763, got -1" });
   assert.deepEqual(errors, []);
   await page.close();
 });

@@ -16,7 +16,7 @@ const DEFAULT_STUDY = { runs: 2000, seed: 0, family: "paper20", params: PAPER_PA
 const DEFAULT_POLICY = { k: 0.7, accept: 0.7, reject: 0.95, epsilon: 0.2, max_count: 8 };
 
 /** What no message may contain: the inside of the Rust crate or of the glue. */
-const RUST_ISMS = /grasp_bandit::|Some\(|None\b|null pointer|JsValue|Cannot read properties|\b[uif](8|16|32|64|size)\b|struct |`/;
+const RUST_ISMS = /grasp_bandit::|Some\(|None\b|null pointer|JsValue|Cannot read properties|\b[uif](8|16|32|64|size)\b|struct |`|\d\.\.=?\d|TypeError/;
 
 /** `call()` throws an Error whose message is exactly `message`, and the module works afterwards. */
 function throwsExactly(call, message) {
@@ -38,6 +38,8 @@ test("the defaults are the paper's, and the package README lists them as configD
   assert.deepEqual(defaults.policy, DEFAULT_POLICY);
   assert.deepEqual(defaults.replay, { algorithm: "pcb", params: PAPER_PARAMS, seed: 0 });
   assert.deepEqual([defaults.session.object, defaults.session.algorithm, defaults.session.seed], ["ruler", "pcb", 0]);
+  assert.deepEqual(defaults.oracle, api.defaultOracleBanditConfig());
+  assert.deepEqual(defaults.oracle.params, PAPER_PARAMS);
   // The README's JSON block after "configDefaults()" (f32 settings written shortest, as serde_json would).
   const readme = readFileSync(join(pkgDir, "README.md"), "utf8");
   const block = readme.split("`configDefaults()` returns all of them")[1]?.match(/```json\n([\s\S]*?)```/)?.[1];
@@ -102,33 +104,68 @@ test("errors in config objects name the field, the value and what is allowed", (
   throwsExactly(() => api.evaluateObject({ object: "mug", algorithm: "greedy" }), 'config.algorithm must be one of "pcb", "ocb", "ocb-tight", "thompson", "uniform", "hdoc", "neighbour-pcb", got "greedy"');
   throwsExactly(() => new api.LearningSession({ trial: { grip_force: 1 } }), 'config.trial has no field "grip_force"; its fields are servo_noise_m, servo_noise_rad, pad, grip_force_n, timestep_s, solver_iterations, grasp_below_model_m, lift_m, shake_stroke_m, shake_half_stroke_s, pose_sample_hz, prediction_distance_m');
   throwsExactly(() => new api.LearningSession({ trial: { solver_iterations: 0.5 } }), "config.trial.solver_iterations must be a whole number from 0 to 4294967295, got 0.5");
-  throwsExactly(() => api.policyTable({ max_count: [] }), "request.max_count must be a number, got an array");
+  throwsExactly(() => api.policyTable({ max_count: [] }), "request.max_count must be a number, got an empty array");
   throwsExactly(() => api.replay({ prior: [0.5] }), "request.outcomes must be given (it has no default), got undefined");
   throwsExactly(() => api.replay("outcomes.json"), 'request must be an object with prior and outcomes, got "outcomes.json"');
   throwsExactly(() => api.replay(), "request must be an object with prior and outcomes, got undefined");
   throwsExactly(() => api.replay({ prior: [0.5, "x"], outcomes: [[1], [0]] }), 'request.prior[1] must be a number, got "x"');
   throwsExactly(() => api.replay({ prior: [0.5], outcomes: [[1, 0.5]] }), "request.outcomes[0][1] must be a whole number from 0 to 255, got 0.5");
-  // The core's own checks keep their messages.
-  throwsExactly(() => api.runStudy({ runs: 0 }), "a study needs at least one run");
-  throwsExactly(() => api.runStudy({ params: { k: 1.5 } }), "parameter k = 1.5 must be in (0, 1)");
+  throwsExactly(() => api.runStudy(new Map([["runs", 5]])), "config must be an object, got a Map");
+  throwsExactly(() => api.runStudy(new Float64Array(2)), "config must be an object, got a Float64Array");
+  // An enum given as an object that names no variant (a variant with data is `{ name: data }`).
+  throwsExactly(() => new api.LearningSession({ trial: { pad: {} } }), 'config.trial.pad must be one of "rubber", "hard_round", got an object');
+  throwsExactly(() => api.runStudy({ runs: 1 }, () => { throw "stop"; }), 'the progress callback threw: "stop"');
+});
+
+test("the core's range checks answer at the JS field, with the value as the caller gave it", () => {
+  throwsExactly(() => api.runStudy({ runs: 0 }), "config.runs must be at least 1, got 0");
+  throwsExactly(() => api.runStudy({ params: { k: 1.5 } }), "config.params.k must be in (0, 1), got 1.5");
+  throwsExactly(() => api.evaluateObject({ params: { max_tries: 0 } }), "config.params.max_tries must be >= 1, got 0");
+  throwsExactly(() => api.evaluateObject({ params: { epsilon: -1 } }), "config.params.epsilon must be finite and >= 0, got -1");
+  throwsExactly(() => new api.LearningSession({ trial: { grip_force_n: -1 } }), "config.trial.grip_force_n must be above 0 and at most 200 N, got -1");
+  // An f32 setting: the message shows 0.3 as given, not the f32's 0.30000001192092896.
+  throwsExactly(() => new api.LearningSession({ trial: { servo_noise_m: 0.3 } }), "config.trial.servo_noise_m must be 0 to 0.02 m, got 0.3");
+  throwsExactly(() => new api.LearningSession({ perception: { scan: { rate_hz: 0 } } }), "config.perception.scan.rate_hz must be finite and > 0, got 0");
+  throwsExactly(() => api.evaluateObject({ perception: { parzen: { grid: { cells: 4 } } } }), "config.perception.parzen.grid.cells must be odd, from 1 to 4001, got 4");
+  // A field left out that clashes with one given: the message shows its default.
+  throwsExactly(() => new api.LearningSession({ perception: { parzen: { grid: { cells: 11 } } } }), "config.perception.parzen.cut_cells must be smaller than grid.cells, got 15");
+  throwsExactly(() => api.policyTable({ reject: 1 }), "request.reject must be in (0, 1), got 1");
+  throwsExactly(() => api.policyTable({ max_count: 5000 }), "request.max_count must be <= 1000, got 5000");
+  throwsExactly(() => api.replay({ prior: [0.5, 2], outcomes: [[1], [0]] }), "request.prior[1] must be finite and in [0, 1], got 2");
+  throwsExactly(() => api.replay({ prior: [], outcomes: [] }), "request.prior must hold at least one arm, got an empty array");
+  throwsExactly(() => api.replay({ prior: [0.5], outcomes: [[1]], params: { accept: 0 } }), "request.params.accept must be in (0, 1), got 0");
+  throwsExactly(() => new api.BanditSession("pcb", { k: 2 }, [0.5]), "params.k must be in (0, 1), got 2");
+  throwsExactly(() => new api.BanditSession("pcb", undefined, new Float64Array([0.5, Number.NaN])), "prior[1] must be finite and in [0, 1], got NaN");
+  throwsExactly(() => new api.BanditSession("pcb", undefined, []), "prior must hold at least one arm, got an empty array");
+});
+
+test("an unknown object id or algorithm is answered with the names allowed", () => {
+  const ids = api.objectIds().map((id) => JSON.stringify(id)).join(", ");
+  throwsExactly(() => api.objectSpec("teapot"), `id must be one of ${ids}, got "teapot"`);
+  throwsExactly(() => api.scan("teapot", 1), `objectId must be one of ${ids}, got "teapot"`);
+  throwsExactly(() => api.pickMany("teapot", 882, 1, 1), `objectId must be one of ${ids}, got "teapot"`);
+  throwsExactly(() => api.evaluateObject({ object: "teapot" }), `config.object must be one of ${ids}, got "teapot"`);
+  throwsExactly(() => new api.LearningSession({ object: "Mug" }), `config.object must be one of ${ids}, got "Mug"`);
+  throwsExactly(() => new api.BanditSession("greedy", undefined, [0.5]), 'algorithm must be one of "pcb", "ocb", "ocb-tight", "thompson", "uniform", "hdoc", "neighbour-pcb", got "greedy"');
 });
 
 test("errors in arguments name the argument, the value and what is allowed", () => {
   throwsExactly(() => api.objectSpec(undefined), "id must be a string, got undefined");
   throwsExactly(() => api.objectSpec(), "id must be a string, got undefined");
   throwsExactly(() => api.objectSpec(5), "id must be a string, got 5");
-  throwsExactly(() => api.armToGrasp("5"), 'arm must be a whole number >= 0, got "5"');
-  throwsExactly(() => api.armToGrasp(), "arm must be a whole number >= 0, got undefined");
-  throwsExactly(() => api.armToGrasp(1e10), "arm must be at most 4294967295, got 10000000000");
-  throwsExactly(() => api.graspToArm(1, null, 0), "iy must be a whole number >= 0, got null");
+  throwsExactly(() => api.armToGrasp("5"), 'arm must be a whole number from 0 to 1763, got "5"');
+  throwsExactly(() => api.armToGrasp(), "arm must be a whole number from 0 to 1763, got undefined");
+  throwsExactly(() => api.armToGrasp(1764), "arm must be a whole number from 0 to 1763, got 1764");
+  throwsExactly(() => api.armToGrasp(1e10), "arm must be a whole number from 0 to 1763, got 10000000000");
+  throwsExactly(() => api.graspToArm(1, null, 0), "iy must be a whole number from 0 to 20, got null");
+  throwsExactly(() => api.graspToArm(1, 0, 4), "orientation must be a whole number from 0 to 3, got 4");
   throwsExactly(() => api.scan({ object: "ruler" }, 1), "objectId must be a string, got an object");
   throwsExactly(() => api.scan("ruler"), "seed must be a whole number >= 0: a Number up to 2^53 - 1 (larger Numbers are not exact in JS) or a BigInt up to 2^64 - 1, got undefined");
-  throwsExactly(() => api.pickTrial("ruler", [882], 1), "arm must be a whole number >= 0, got an array");
+  throwsExactly(() => api.pickTrial("ruler", [882], 1), "arm must be a whole number from 0 to 1763, got an array");
   throwsExactly(() => api.pickMany("ruler", 882, 1, "3"), 'trials must be a whole number >= 0, got "3"');
   throwsExactly(() => new api.BanditSession(), "algorithm must be a string, got undefined");
   throwsExactly(() => new api.BanditSession("pcb", undefined, "0.5"), 'prior must be an array of numbers (Array, Float64Array or Float32Array), got "0.5"');
   throwsExactly(() => new api.BanditSession("pcb", undefined, [0.5, null]), "prior[1] must be a number, got null");
-  throwsExactly(() => new api.BanditSession("pcb", { k: 2 }, [0.5]), "parameter k = 2 must be in (0, 1)");
   const s = new api.BanditSession("pcb", undefined, [0.9, 0.5]);
   throwsExactly(() => s.observe(1, true), "arm 1 was observed but the algorithm asked for arm 0");
   throwsExactly(() => s.observe(2, true), "arm must be a whole number from 0 to 1, got 2");
@@ -137,6 +174,7 @@ test("errors in arguments name the argument, the value and what is allowed", () 
   const l = new api.LearningSession({ object: "ruler" });
   throwsExactly(() => l.step("yes"), 'recordPoses must be true or false, got "yes"');
   throwsExactly(() => l.checkArm(882, -1), "picks must be a whole number >= 0, got -1");
+  throwsExactly(() => l.checkArm(1764, 1), "arm must be a whole number from 0 to 1763, got 1764");
   // The session that saw the bad input goes on.
   s.observe(0, true);
   assert.equal(s.pulls, 1);
@@ -153,7 +191,7 @@ test("an observation after the search has ended says so", () => {
   s.free();
 });
 
-test("a method called after free() says the object was freed, and free() twice is harmless", () => {
+test("a method called after free() says the object was freed, one called on no instance says so, and free() twice is harmless", () => {
   const s = new api.BanditSession("pcb", undefined, [0.9, 0.5]);
   s.free();
   throwsExactly(() => s.nextArm(), "this BanditSession was freed: nextArm() cannot be used after free() (create a new BanditSession)");
@@ -167,6 +205,14 @@ test("a method called after free() says the object was freed, and free() twice i
   assert.equal(scan.prior().length, 1764, "a scan taken from a session outlives it");
   scan.free();
   throwsExactly(() => scan.readings, "this Scan was freed: readings cannot be used after free() (create a new Scan)");
+  // A method or getter called on something that is no instance of its class (a method taken off its object).
+  const live = new api.BanditSession("pcb", undefined, [0.5]);
+  const nextArm = live.nextArm;
+  throwsExactly(() => nextArm(), "nextArm() must be used on a BanditSession, got undefined");
+  throwsExactly(() => Object.getOwnPropertyDescriptor(api.BanditSession.prototype, "pulls").get.call({}), "pulls must be used on a BanditSession, got another object");
+  throwsExactly(() => api.LearningSession.prototype.step.call(live), "step() must be used on a LearningSession, got another object");
+  assert.equal(live.nextArm(), 0, "the session itself still works");
+  live.free();
   // Symbol.dispose (`using`) is free().
   if (Symbol.dispose) {
     const d = new api.BanditSession("pcb", undefined, [0.5]);

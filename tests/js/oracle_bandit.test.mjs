@@ -35,11 +35,16 @@ test("oracleBandit reports per algorithm with intervals and throws on bad input"
   throws({ maps: [map("ruler")], config }, /at least two objects/);
   throws({ maps: [map("ruler"), { object: "ruler", rates: { 1: 2 } }], config }, /rate 2 of arm 1/);
   throws({ maps: [map("ruler"), map("ruler")], config }, /two oracle maps of ruler/);
-  throws({ maps: [map("ruler"), map("triangle-block")], config: { ...config, runs: 1 } }, /runs = 1/);
+  throws({ maps: [map("ruler"), map("triangle-block")], config: { ...config, runs: 1 } }, /^request\.config\.runs must be from 2 to 1000000 \(an interval needs two runs\), got 1$/);
   throws({ maps: [map("ruler"), map("triangle-block")], config: { ...config, algorithms: ["greedy"] } }, /^request\.config\.algorithms\[0\] must be one of "pcb", .*got "greedy"$/);
   throws({ maps: [map("ruler"), map("triangle-block")], config: { ...config, run: 3 } }, /^request\.config has no field "run"; its fields are algorithms, runs, /);
   throws({ config }, /^request\.maps must be given \(it has no default\), got undefined$/);
   throws({ maps: [{ object: "ruler" }] }, /^request\.maps\[0\]\.rates must be given, got undefined$/);
+  throws({ maps: [map("ruler"), map("triangle-block")], config: { ...config, algorithms: [] } }, /^request\.config\.algorithms must name at least one algorithm, got an empty array$/);
+  throws({ maps: [map("ruler"), map("triangle-block")], config: { ...config, params: { k: 0 } } }, /^request\.config\.params\.k must be in \(0, 1\), got 0$/);
+  throws({ maps: [map("ruler"), { ...map("triangle-block"), object: "teapot" }], config }, /^request\.maps\[1\]\.object must be one of "brush", .*, got "teapot"$/);
+  throws({ maps: [map("ruler"), map("triangle-block")], config: { ...config, kernel: {} } }, /^request\.config\.kernel must be one of "held-out", "default", "fixed", got an object$/);
+  assert.throws(() => api.oracleBandit({ maps: [map("ruler"), map("triangle-block")], config }, "progress"), (e) => e instanceof Error && e.message === 'progress must be a function, got "progress"');
   assert.throws(() => api.oracleBandit({ maps: [map("ruler"), map("triangle-block")], config }, () => {
     throw new Error("stop here");
   }), /progress callback threw: stop here/);
@@ -90,7 +95,9 @@ test("oracleMap lays a map out by grasp arm; bad maps throw", () => {
   throws({ object: "ruler", rates: { 0: "0.5" } }, /^map\.rates\.0 must be a number, got "0\.5"$/);
   throws({ object: "ruler", rates: {} }, /it has no arms/);
   throws({ object: "ruler", rates: { 0: -0.1 } }, /rate -0.1 of arm 0 must be in \[0, 1\]/);
-  throws({ object: "ruler", rates: { 0: 0.5 } }, /do not fill the cells/);
+  throws({ object: "ruler", rates: { 0: 0.5 } }, /do not fill the cells ix 0 to 0, iy 0 to 0 in all 4 orientations$/);
+  throws({ object: "ruler", rates: 5 }, /^map\.rates must be an object, got 5$/);
+  throws(new Map([["object", "ruler"]]), /^map must be an object, got a Map$/);
   assert.equal(api.oracleMap(file).arms, m.arms, "the module still works");
 });
 
@@ -163,8 +170,8 @@ test("bad benches and sessions throw a JS Error and the module keeps working", (
   throws(() => new api.OracleBench({ maps: [{ ...map("ruler"), object: "teapot" }, map("ruler")] }), /teapot/);
   const bench = new api.OracleBench({ maps });
   try {
-    throws(() => bench.session("mug", "pcb", 0), /object "mug" has no map in this bench; its objects are triangle-block, ruler/);
-    throws(() => bench.session("ruler", "greedy", 0), /greedy/);
+    throws(() => bench.session("mug", "pcb", 0), /^object must be one of "triangle-block", "ruler" \(the objects of this bench\), got "mug"$/);
+    throws(() => bench.session("ruler", "greedy", 0), /^algorithm must be one of "pcb", .*, got "greedy"$/);
     throws(() => bench.session("ruler", "pcb", -1), /run/);
     throws(() => bench.session("ruler", "pcb", 1.5), /run/);
     throws(() => bench.session(7, "pcb", 0), /object/);

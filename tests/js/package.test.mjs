@@ -47,9 +47,9 @@ test("the object listing keeps the unit in every field name", () => {
 test("bad input throws a JS Error with a clear message, and the module keeps working", () => {
   for (const [call, message] of [
     [() => api.armToGrasp(-1), /arm must be a whole number/],
-    [() => api.armToGrasp(1764), /arm id 1764 is out of range/],
+    [() => api.armToGrasp(1764), /^arm must be a whole number from 0 to 1763, got 1764$/],
     [() => api.armToGrasp(Number.NaN), /arm must be a whole number/],
-    [() => api.graspToArm(0, 21, 0), /outside the 21 x 21 grid/],
+    [() => api.graspToArm(0, 21, 0), /^iy must be a whole number from 0 to 20, got 21$/],
     [() => api.graspToArm(0, 0, 2.5), /orientation must be a whole number/],
   ]) {
     assert.throws(call, (e) => e instanceof Error && message.test(e.message));
