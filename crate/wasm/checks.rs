@@ -160,13 +160,16 @@ impl Given {
     /// other error the core's.
     pub(crate) fn check<T, E: RefusesField + std::error::Error>(&self, result: Result<T, E>) -> Result<T, JsError> {
         result.map_err(|e| match e.refused() {
-            Some(refused) => {
-                let field = refused.path.iter().fold(Given::new(&self.name, &self.value), |g, key| g.at(key));
-                let got = if field.value.is_undefined() { js_number(refused.value) } else { field.value };
-                InputError::Refused { name: field.name, rule: refused.rule, got: describe(&got) }.into()
-            }
+            Some(refused) => self.refusal(refused).into(),
             None => e.into(),
         })
+    }
+
+    /// The error of a refused field (not generic, so that it is compiled once).
+    fn refusal(&self, refused: Refused) -> InputError {
+        let field = refused.path.iter().fold(Given::new(&self.name, &self.value), |g, key| g.at(key));
+        let got = if field.value.is_undefined() { js_number(refused.value) } else { field.value };
+        InputError::Refused { name: field.name, rule: refused.rule, got: describe(&got) }
     }
 }
 
@@ -175,8 +178,9 @@ impl Given {
 fn js_number(value: f64) -> JsValue {
     let narrow = value as f32;
     if f64::from(narrow) == value {
-        // Rust writes an f32 in its shortest form that reads back as the same f32.
-        JsValue::from_f64(narrow.to_string().parse().unwrap_or(value))
+        // Rust writes an f32 in its shortest form that reads back as the same f32; JS reads it (Rust's own
+        // float parser would add 15 KB to the gzipped package).
+        JsValue::from_f64(js_sys::parse_float(&narrow.to_string()))
     } else {
         JsValue::from_f64(value)
     }
