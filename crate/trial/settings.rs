@@ -121,7 +121,7 @@ impl TrialSettings {
                 self.grasp_below_model_m >= 0.0 && self.grasp_below_model_m < spec.finger_length_m,
                 "0 to below the finger length",
             ),
-            ("lift_m", self.lift_m as f64, self.lift_m > 0.02 && self.lift_m <= 0.5, "0.02 to 0.5 m"),
+            ("lift_m", self.lift_m as f64, self.lift_m > 0.02 && self.lift_m <= 0.5, "above 0.02 and at most 0.5 m"),
             ("shake_stroke_m", self.shake_stroke_m as f64, (0.0..=0.5).contains(&self.shake_stroke_m), "0 to 0.5 m"),
             (
                 "shake_half_stroke_s",
