@@ -31,8 +31,8 @@ pub struct SceneSettings {
     /// (5 mm per 1/240 s step: the shake peaks at 0.58 m/s, a part dropped from the 10 cm lift reaches
     /// 1.4 m/s only as it lands on the thick table). Each speculative manifold costs 3-4 us a step, and
     /// with 2 cm the open fingers 8-9 mm from an object's sides and the palm 4 mm above it carried ten
-    /// of them: 5 mm cuts a trial's cost by about a fifth (docs/benchmarks.md). It changes the records
-    /// (the red bowl's rim at arm 852 held 27 of 30 instead of 17); Table 1 stays within its intervals.
+    /// of them: 5 mm cuts a trial's cost by about a fifth (docs/benchmarks.md). It changes the records;
+    /// Table 1 over five seeds stays within the intervals of 2 cm (docs/physics.md).
     pub prediction_distance_m: f32,
 }
 
