@@ -2,9 +2,11 @@
 //! and wasm runs must reproduce exactly.
 
 use grasp_bandit::grasp::{GraspCell, GraspError};
-use grasp_bandit::objects::{by_id, ObjectError};
+use grasp_bandit::objects::{by_id, ObjectError, ObjectShapes};
 use grasp_bandit::session::perceived_height_m;
-use grasp_bandit::trial::{pick, pick_many, FailureReason, Stage, TrialError, TrialRecord, TrialSettings};
+use grasp_bandit::trial::{
+    pick, pick_many, pick_observed, FailureReason, Stage, TrialError, TrialRecord, TrialSettings,
+};
 use wasm_bindgen_test::wasm_bindgen_test;
 
 /// The golden set: (object, ix, iy, orientation, seed), each at the height the scan of a session with the
@@ -67,6 +69,31 @@ fn a_trial_depends_only_on_its_inputs() {
     assert_eq!(a, b);
     let c = pick(&ruler, g, h, &s, 8, false).unwrap();
     assert_ne!((a.executed_x_m, a.executed_y_m), (c.executed_x_m, c.executed_y_m), "the seed draws the servo error");
+}
+
+/// The observer behind `trial_cost --stages` sees every step, in stage order, and changes nothing.
+#[wasm_bindgen_test(unsupported = test)]
+fn an_observed_trial_reports_each_step_and_gives_the_same_record() {
+    let press = by_id("garlic-press").unwrap();
+    let (g, s) = (GraspCell::new(10, 10, 2).unwrap(), TrialSettings::default());
+    let h = perceived_height_m(&press, 3, g).unwrap();
+    let mut steps: Vec<(Stage, f32)> = Vec::new();
+    let observed =
+        pick_observed(&ObjectShapes::new(&press).unwrap(), g, h, &s, 3, &mut |stage, dt_s| steps.push((stage, dt_s)))
+            .unwrap();
+    assert_eq!(observed, pick(&press, g, h, &s, 3, false).unwrap());
+    assert!(observed.success, "{observed:?}");
+    let stages: Vec<Stage> = steps.iter().map(|(stage, _)| *stage).collect();
+    assert!(stages.is_sorted(), "stages out of order");
+    for stage in [Stage::Descend, Stage::Close, Stage::Lift, Stage::Shake, Stage::Release] {
+        assert!(stages.contains(&stage), "no step of {stage:?}");
+    }
+    let total_s: f32 = steps.iter().map(|(_, dt_s)| dt_s).sum();
+    assert!(
+        (total_s - observed.simulated_s).abs() < 1e-3,
+        "{total_s} s observed, {} s simulated",
+        observed.simulated_s
+    );
 }
 
 #[wasm_bindgen_test(unsupported = test)]

@@ -124,7 +124,23 @@ pub fn pick_shapes(
     record_poses: bool,
 ) -> Result<TrialRecord, TrialError> {
     let grasp = check_inputs(grasp, model_height_m, settings)?;
-    Ok(Pick::new(shapes, grasp, model_height_m, settings, seed, record_poses).run())
+    Ok(Pick::new(shapes, grasp, model_height_m, settings, seed, record_poses, None).run())
+}
+
+/// [`pick_shapes`] that tells `after_step` the [`Stage`] and the length (seconds) of every world step once
+/// it is taken (a stage's steps include its settling holds; the rest after a failure counts to the failed
+/// stage), e.g. to time
+/// the stages (`examples/trial_cost.rs --stages`, docs/benchmarks.md). Gives the same record as [`pick`].
+pub fn pick_observed(
+    shapes: &ObjectShapes<'_>,
+    grasp: GraspCell,
+    model_height_m: f32,
+    settings: &TrialSettings,
+    seed: u64,
+    after_step: &mut dyn FnMut(Stage, f32),
+) -> Result<TrialRecord, TrialError> {
+    let grasp = check_inputs(grasp, model_height_m, settings)?;
+    Ok(Pick::new(shapes, grasp, model_height_m, settings, seed, false, Some(after_step)).run())
 }
 
 /// Checks what a pick gets besides the object; returns the grasp checked.
@@ -199,6 +215,9 @@ struct Pick<'a> {
     /// Health of the simulation, sampled with the poses (see the record's fields of the same names).
     lowest_object_m: f32,
     max_finger_drift_m: f32,
+    /// The stage the steps belong to, and who is told of each step ([`pick_observed`]).
+    stage: Stage,
+    after_step: Option<&'a mut dyn FnMut(Stage, f32)>,
 }
 
 impl<'a> Pick<'a> {
@@ -209,6 +228,7 @@ impl<'a> Pick<'a> {
         settings: &'a TrialSettings,
         seed: u64,
         record: bool,
+        after_step: Option<&'a mut dyn FnMut(Stage, f32)>,
     ) -> Self {
         let mut rng = Pcg64Mcg::seed_from_u64(seed);
         let mut noise = |half_range: f32| rng.random_range(-1.0f32..=1.0) * half_range;
@@ -234,6 +254,8 @@ impl<'a> Pick<'a> {
             guard_split: ((settings.timestep_s / GUARDED_STEP_S).round() as usize).max(1),
             lowest_object_m: f32::INFINITY,
             max_finger_drift_m: 0.0,
+            stage: Stage::Descend,
+            after_step,
         };
         pick.sample();
         pick
@@ -259,6 +281,7 @@ impl<'a> Pick<'a> {
                 self.follow(Move::vertical(here, DESCENT_BACK_OFF_M, 0.05));
             }
 
+            self.stage = Stage::Close;
             self.scene.command(FingerCommand::Close { force_n });
             self.hold(CLOSE_S);
             grip_gap_m = self.scene.gripper.gap_m(&self.scene.world);
@@ -268,11 +291,13 @@ impl<'a> Pick<'a> {
             let grip_pose = self.palm;
 
             // 3. Lift and shake.
+            self.stage = Stage::Lift;
             self.follow(Move::vertical(grip_pose, s.lift_m, arm_move_s(s.lift_m)));
             if !self.held() {
                 break 'trial (Stage::Lift, Some(FailureReason::SlippedOnLift));
             }
             let lifted = self.palm;
+            self.stage = Stage::Shake;
             for _ in 0..2 {
                 self.follow(Move::vertical(lifted, s.shake_stroke_m, s.shake_half_stroke_s));
                 let top = self.palm;
@@ -286,6 +311,7 @@ impl<'a> Pick<'a> {
             // 4. Put it back where it was taken (a guarded move: it stops when the object touches the
             // table, as a place motion does, so a grip that slid or turned does not press it into the
             // table), open, move away.
+            self.stage = Stage::Release;
             let here = self.palm;
             self.follow_until(
                 Move::new(
@@ -349,6 +375,9 @@ impl<'a> Pick<'a> {
     fn step_ticks(&mut self, palm: PalmPose, ticks: usize) {
         self.scene.gripper.set_palm_target(&mut self.scene.world, palm);
         self.scene.step();
+        if let Some(after_step) = self.after_step.as_mut() {
+            after_step(self.stage, self.scene.world.integration_parameters.dt);
+        }
         self.palm = palm;
         let before = self.steps / (self.sample_every * self.guard_split);
         self.steps += ticks;
