@@ -1,8 +1,9 @@
 // Times pick trials in wasm (the npm package in Node) against the native CLI on the same cases and seeds
 // (the cases of benches/trial.rs), checks that both give the same records, and prints the wasm / native
 // ratio and simulated seconds per wall second.
-// Usage: node scripts/bench-wasm-trial.mjs [--trials 20]
+// Usage: node scripts/bench-wasm-trial.mjs [--trials 20] [--pkg DIR]
 //   needs pkg/ (scripts/build-pkg.sh) and the release CLI (cargo build --release --features cli);
+//   --pkg times another build of the package (a copy of pkg/, to compare two builds alternately);
 //   GRASP_BANDIT_CLI overrides the CLI path.
 import { spawnSync, execFileSync } from "node:child_process";
 import { existsSync } from "node:fs";
@@ -12,10 +13,13 @@ import { fileURLToPath, pathToFileURL } from "node:url";
 const root = resolve(dirname(fileURLToPath(import.meta.url)), "..");
 const i = process.argv.indexOf("--trials");
 const trials = Number(i > 0 ? process.argv[i + 1] : 20);
+const p = process.argv.indexOf("--pkg");
+const pkgDir = p > 0 ? resolve(process.argv[p + 1]) : join(root, "pkg");
 const targetDir = JSON.parse(execFileSync("cargo", ["metadata", "--format-version", "1", "--no-deps"], { cwd: root, encoding: "utf8" })).target_directory;
 const cli = process.env.GRASP_BANDIT_CLI ?? join(targetDir, "release", "grasp-bandit");
 if (!existsSync(cli)) throw new Error(`${cli} not found: cargo build --release --features cli`);
-const api = await import(pathToFileURL(join(root, "pkg", "node.mjs")).href);
+if (!existsSync(join(pkgDir, "node.mjs"))) throw new Error(`${pkgDir}/node.mjs not found: scripts/build-pkg.sh`);
+const api = await import(pathToFileURL(join(pkgDir, "node.mjs")).href);
 
 const arm = (ix, iy, o) => (iy * 21 + ix) * 4 + o;
 const cases = [

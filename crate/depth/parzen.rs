@@ -42,7 +42,7 @@ impl DepthGrid {
             return Err(DepthError::InvalidSetting {
                 name: "grid.cells",
                 value: self.cells as f64,
-                reason: "must be odd, from 1 to 4001",
+                reason: const_format::concatcp!("must be odd, from 1 to ", MAX_GRID_CELLS),
             });
         }
         if !(self.cell_m.is_finite() && self.cell_m > 0.0) {

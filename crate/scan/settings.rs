@@ -83,7 +83,11 @@ impl ScanSettings {
             return bad(
                 "speed_m_per_s",
                 self.speed_m_per_s,
-                "must be high enough for a sweep of at most 2 million readings at this rate and line spacing",
+                const_format::concatcp!(
+                    "must be high enough for a sweep of at most ",
+                    MAX_READINGS,
+                    " readings at this rate and line spacing"
+                ),
             );
         }
         Ok(())

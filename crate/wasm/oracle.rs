@@ -21,7 +21,8 @@ use wasm_bindgen::prelude::*;
 
 /// Every algorithm of `request.config` through the Table 1 protocol on the maps of `request.maps` (the same
 /// report as `grasp-bandit oracle-bandit --json` for the same maps and config). `progress(done, total)` is
-/// called after each algorithm has run on each object; if it throws, the run stops with that error.
+/// called after each algorithm has run on each object; if it throws, it is not called again, and the call
+/// fails with what it threw once the runs are done (the core has no way to be interrupted).
 #[wasm_bindgen(js_name = oracleBandit)]
 pub fn oracle_bandit(
     #[wasm_bindgen(unchecked_param_type = "PartialConfig<OracleBanditRequest> & Pick<OracleBanditRequest, \"maps\">")]

@@ -10,7 +10,8 @@ use wasm_bindgen::prelude::*;
 
 /// The study of docs/cli.md `study` (the same report as `grasp-bandit study --json` for the same config).
 /// Every field of the config is optional (2000 runs, seed 0, family paper20, the paper's parameters).
-/// `progress(done, total)` is called after every run; if it throws, the study stops with that error.
+/// `progress(done, total)` is called after every run; if it throws, it is not called again, and the call
+/// fails with what it threw once the runs are done (the core has no way to be interrupted).
 #[wasm_bindgen(js_name = runStudy)]
 pub fn run_study(
     #[wasm_bindgen(unchecked_optional_param_type = "PartialConfig<StudyConfig>")] config: JsValue,
