@@ -7,6 +7,7 @@
 //! algorithm) under 2 s.
 
 use std::hint::black_box;
+use std::ops::ControlFlow;
 use std::time::{Duration, Instant};
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
@@ -119,7 +120,7 @@ fn default_study(c: &mut Criterion) {
     let mut group = c.benchmark_group("study");
     group.sample_size(10);
     group.bench_function("paper20_2000_runs_sequential", |b| {
-        b.iter(|| run_study(black_box(&StudyConfig::default()), |_, _| {}).unwrap())
+        b.iter(|| run_study(black_box(&StudyConfig::default()), |_, _| ControlFlow::Continue(())).unwrap())
     });
     group.finish();
 }

@@ -3,6 +3,7 @@
 #![cfg(feature = "cli")]
 
 use std::io::Write;
+use std::ops::ControlFlow;
 use std::path::PathBuf;
 
 use grasp_bandit::bandit::Params;
@@ -151,7 +152,7 @@ fn study_takes_the_bandit_parameters() {
         params: Params { k: 0.6, max_tries: 12, ..Params::PAPER },
         ..StudyConfig::default()
     };
-    assert_eq!(report, as_json(&run_study(&config, |_, _| {}).unwrap()));
+    assert_eq!(report, as_json(&run_study(&config, |_, _| ControlFlow::Continue(())).unwrap()));
     // PCB, OCB, OCB-tight and HDoC get the budget of --max-tries.
     let pcb = report["results"].as_array().unwrap().iter().find(|r| r["algorithm"] == "pcb").unwrap();
     assert_eq!(pcb["budget"], 12);

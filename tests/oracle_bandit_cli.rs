@@ -8,6 +8,7 @@ use crate::cli_support::{assert_bad_input, assert_io_failure, assert_usage_error
 use grasp_bandit::bandit::neighbour::DEVELOPMENT_OBJECTS;
 use grasp_bandit::bandit::{Algorithm, Kernel};
 use grasp_bandit::evaluation::oracle_bandit::{OracleBanditConfig, OracleBench, OracleMap, OracleMapJson};
+use std::ops::ControlFlow;
 
 fn map(id: &str) -> OracleMap {
     let text = std::fs::read_to_string(format!("data/oracle/{id}.json")).unwrap();
@@ -38,7 +39,8 @@ fn the_cli_report_is_the_library_s_sequential_run() {
     let bench = OracleBench::new(vec![map("ruler"), map("triangle-block")], config).unwrap();
     // The same text: serde_json prints every f64 exactly (its parser would round some in the last bit).
     // The document is `produced_by` and then the report's own fields, printed the same way.
-    let expected = serde_json::to_string_pretty(&bench.run_all(&mut |_, _| {}).unwrap()).unwrap();
+    let expected =
+        serde_json::to_string_pretty(&bench.run_all(&mut |_, _| ControlFlow::Continue(())).unwrap()).unwrap();
     let stdout = String::from_utf8_lossy(&output.stdout);
     assert!(stdout.starts_with("{\n  \"produced_by\": {"), "{stdout}");
     assert!(stdout.ends_with(&format!("{}\n", expected.strip_prefix("{\n").unwrap())), "{stdout}");

@@ -6,6 +6,7 @@
 //! `cargo test --test core study_golden -- --ignored regenerate_goldens`
 
 use grasp_bandit::study::{run_study, Family, StudyConfig, PAPER20_ARMS};
+use std::ops::ControlFlow;
 use wasm_bindgen_test::wasm_bindgen_test;
 
 const PAPER20: &str = include_str!("golden/study_paper20_runs50_seed7.json");
@@ -14,7 +15,11 @@ const UNIFORM50: &str = include_str!("golden/study_uniform50_runs50_seed7.json")
 fn study_json(family: Family) -> String {
     let config = StudyConfig { runs: 50, seed: 7, family, ..StudyConfig::default() };
     let mut calls = Vec::new();
-    let report = run_study(&config, |done, total| calls.push((done, total))).unwrap();
+    let report = run_study(&config, |done, total| {
+        calls.push((done, total));
+        ControlFlow::Continue(())
+    })
+    .unwrap();
     assert_eq!(calls.len(), 50);
     assert_eq!(calls.last(), Some(&(50, 50)));
     serde_json::to_string_pretty(&report).unwrap()

@@ -4,12 +4,13 @@ use grasp_bandit::bandit::Algorithm;
 use grasp_bandit::study::{
     derive_seed, entries, run_instance, run_study, summarize, Family, StudyConfig, StudyError, BUDGETS,
 };
+use std::ops::ControlFlow;
 use wasm_bindgen_test::wasm_bindgen_test;
 
 #[wasm_bindgen_test(unsupported = test)]
 fn results_have_the_rows_of_cli_md() {
     let config = StudyConfig { runs: 20, seed: 3, ..StudyConfig::default() };
-    let report = run_study(&config, |_, _| {}).unwrap();
+    let report = run_study(&config, |_, _| ControlFlow::Continue(())).unwrap();
     assert_eq!(report.results.len(), 4 * 3 + 2 * BUDGETS.len());
     for r in &report.results {
         match r.algorithm {
@@ -41,7 +42,7 @@ fn runs_are_independent_of_their_order() {
     let mut backward: Vec<_> = (0..6).rev().map(|r| run_instance(&config, r).unwrap()).collect();
     backward.reverse();
     assert_eq!(forward, backward);
-    assert_eq!(summarize(&config, &forward).unwrap(), run_study(&config, |_, _| {}).unwrap());
+    assert_eq!(summarize(&config, &forward).unwrap(), run_study(&config, |_, _| ControlFlow::Continue(())).unwrap());
     assert_eq!(summarize(&config, &[]), Err(StudyError::NoRuns));
     assert!(summarize(&config, &[forward[0][..3].to_vec()]).is_err());
     assert_ne!(derive_seed(11, 0, 0), derive_seed(11, 0, 1));
@@ -51,7 +52,7 @@ fn runs_are_independent_of_their_order() {
 #[wasm_bindgen_test(unsupported = test)]
 fn a_good_prior_makes_pcb_cheaper() {
     let config = StudyConfig { runs: 300, seed: 5, ..StudyConfig::default() };
-    let report = run_study(&config, |_, _| {}).unwrap();
+    let report = run_study(&config, |_, _| ControlFlow::Continue(())).unwrap();
     let pulls = |e: u32| {
         report.results.iter().find(|r| r.algorithm == Algorithm::Pcb && r.prior_quality == Some(e)).unwrap().mean_pulls
     };
@@ -59,9 +60,26 @@ fn a_good_prior_makes_pcb_cheaper() {
     assert_eq!(entries(&config.params).len(), report.results.len());
 }
 
+/// A callback that answers `Break` (the JS API's answer once its callback threw) ends the study there.
+#[wasm_bindgen_test(unsupported = test)]
+fn a_progress_callback_can_stop_the_study() {
+    let config = StudyConfig { runs: 10, ..StudyConfig::default() };
+    let mut calls = 0;
+    let stopped = run_study(&config, |done, _| {
+        calls += 1;
+        if done == 3 {
+            ControlFlow::Break(())
+        } else {
+            ControlFlow::Continue(())
+        }
+    });
+    assert_eq!(stopped, Err(StudyError::Stopped { done: 3, total: 10 }));
+    assert_eq!(calls, 3);
+}
+
 #[wasm_bindgen_test(unsupported = test)]
 fn zero_runs_is_an_error() {
     let config = StudyConfig { runs: 0, ..StudyConfig::default() };
-    assert_eq!(run_study(&config, |_, _| {}), Err(StudyError::NoRuns));
+    assert_eq!(run_study(&config, |_, _| ControlFlow::Continue(())), Err(StudyError::NoRuns));
     assert!("paper21".parse::<Family>().is_err());
 }

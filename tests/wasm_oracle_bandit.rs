@@ -11,6 +11,7 @@ use grasp_bandit::grasp::ARM_COUNT;
 use grasp_bandit::wasm::oracle::{
     oracle_bandit as js_oracle_bandit, oracle_map, JsOracleBench, OracleMapInfo, OraclePullEvent, OracleRunResult,
 };
+use std::ops::ControlFlow;
 use tsify::Tsify;
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::wasm_bindgen_test;
@@ -44,7 +45,7 @@ fn message(err: wasm_bindgen::JsError) -> String {
 #[wasm_bindgen_test]
 fn the_js_entry_point_is_the_core() {
     let r = request(&["ruler", "triangle-block"], 3);
-    let expected = oracle_bandit::oracle_bandit(&r, &mut |_, _| {}).unwrap();
+    let expected = oracle_bandit::oracle_bandit(&r, &mut |_, _| ControlFlow::Continue(())).unwrap();
     let report: OracleBanditReport =
         js_oracle_bandit(r.into_ts().unwrap().into(), JsValue::UNDEFINED).unwrap().to_rust().unwrap();
     assert_eq!(report, expected);

@@ -12,6 +12,7 @@
 //! Everything is sequential and deterministic; the CLI spreads [`OracleBench::run`] calls over threads. One
 //! run can also be stepped a pull at a time ([`OracleBench::session`], [`OracleSession`]), with the same draws.
 
+use core::ops::ControlFlow;
 use std::borrow::Cow;
 use std::collections::BTreeMap;
 
@@ -60,6 +61,9 @@ pub enum OracleBanditError {
     Session(#[from] SessionError),
     #[error(transparent)]
     Bandit(#[from] BanditError),
+    /// The progress callback asked to stop ([`OracleBench::run_all`]).
+    #[error("stopped by its progress callback after {done} of {total} (algorithm, object) pairs")]
+    Stopped { done: usize, total: usize },
 }
 
 /// An oracle map as JSON: the `object` and `rates` fields of a `grasp-bandit oracle` file (its other fields
@@ -569,15 +573,22 @@ impl OracleBench {
         (0..self.config.runs).map(|r| self.run(object, algorithm, r)).collect()
     }
 
-    /// Runs everything in turn; `progress(done, total)` after each (algorithm, object).
-    pub fn run_all(&self, progress: &mut dyn FnMut(usize, usize)) -> Result<OracleBanditReport, OracleBanditError> {
+    /// Runs everything in turn; `progress(done, total)` after each (algorithm, object), and
+    /// [`OracleBanditError::Stopped`] when it answers `Break` (a JS callback that throws).
+    pub fn run_all(
+        &self,
+        progress: &mut dyn FnMut(usize, usize) -> ControlFlow<()>,
+    ) -> Result<OracleBanditReport, OracleBanditError> {
         let total = self.config.algorithms.len() * self.objects.len();
         let mut runs = Vec::with_capacity(total);
         for a in 0..self.config.algorithms.len() {
             let mut per_object = Vec::with_capacity(self.objects.len());
             for o in 0..self.objects.len() {
                 per_object.push(self.runs(o, a)?);
-                progress(runs.len() * self.objects.len() + o + 1, total);
+                let done = runs.len() * self.objects.len() + o + 1;
+                if progress(done, total).is_break() {
+                    return Err(OracleBanditError::Stopped { done, total });
+                }
             }
             runs.push(per_object);
         }
@@ -749,10 +760,11 @@ pub struct OracleBanditRequest {
 }
 
 /// The whole benchmark, sequentially (the wasm API; the CLI runs the same [`OracleBench::run`] units in
-/// parallel and gets the same report); `progress(done, total)` after each (algorithm, object).
+/// parallel and gets the same report); `progress(done, total)` after each (algorithm, object), which
+/// stops it by answering `Break`.
 pub fn oracle_bandit(
     request: &OracleBanditRequest,
-    progress: &mut dyn FnMut(usize, usize),
+    progress: &mut dyn FnMut(usize, usize) -> ControlFlow<()>,
 ) -> Result<OracleBanditReport, OracleBanditError> {
     let maps = request.maps.iter().map(OracleMap::from_json).collect::<Result<Vec<_>, _>>()?;
     OracleBench::new(maps, request.config.clone())?.run_all(progress)

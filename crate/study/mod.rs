@@ -9,6 +9,7 @@
 //! so a parallel native run ([`run_instance`] per run, then [`summarize`]) equals the sequential
 //! [`run_study`] used by wasm.
 
+use core::ops::ControlFlow;
 use std::fmt;
 use std::str::FromStr;
 
@@ -42,6 +43,9 @@ pub enum StudyError {
     SampleCount { run: usize, samples: usize, rows: usize },
     #[error(transparent)]
     Bandit(#[from] BanditError),
+    /// The progress callback asked to stop ([`run_study`]).
+    #[error("stopped by its progress callback after {done} of {total} runs")]
+    Stopped { done: u32, total: u32 },
 }
 
 /// A family of random bandit instances.
@@ -362,13 +366,19 @@ pub fn summarize(config: &StudyConfig, runs: &[Vec<Sample>]) -> Result<StudyRepo
     Ok(StudyReport { family: config.family, runs: runs.len() as u32, seed: config.seed, results })
 }
 
-/// The whole study, one run after the other; `progress(done, total)` is called after every run.
-pub fn run_study(config: &StudyConfig, mut progress: impl FnMut(u32, u32)) -> Result<StudyReport, StudyError> {
+/// The whole study, one run after the other; `progress(done, total)` is called after every run, and
+/// the study ends with [`StudyError::Stopped`] when it answers `Break` (a JS callback that throws).
+pub fn run_study(
+    config: &StudyConfig,
+    mut progress: impl FnMut(u32, u32) -> ControlFlow<()>,
+) -> Result<StudyReport, StudyError> {
     config.validate()?;
     let mut runs = Vec::with_capacity(config.runs as usize);
     for run in 0..config.runs {
         runs.push(run_instance(config, run)?);
-        progress(run + 1, config.runs);
+        if progress(run + 1, config.runs).is_break() {
+            return Err(StudyError::Stopped { done: run + 1, total: config.runs });
+        }
     }
     summarize(config, &runs)
 }

@@ -10,6 +10,7 @@
 
 use crate::grasp::ARM_COUNT;
 use crate::objects::{self, ObjectError, ObjectSpec};
+use core::ops::ControlFlow;
 use js_sys::{Array, ArrayBuffer, BigInt, Float32Array, Float64Array, Function, Object, Reflect};
 use serde::de::DeserializeOwned;
 use serde::Serialize;
@@ -189,8 +190,8 @@ pub(crate) fn numbers(name: &str, value: &JsValue) -> Result<Vec<f64>, InputErro
 }
 
 /// An optional progress callback `progress(done, total)`, called by a long computation between its steps.
-/// A callback that throws is not called again, and [`Progress::finish`] makes what it threw the error of the
-/// whole call.
+/// A callback that throws stops the computation (its [`Progress::call`] answers `Break`), and
+/// [`Progress::finish`] makes what it threw the error of the whole call.
 pub(crate) struct Progress {
     callback: Option<Function>,
     thrown: Option<JsValue>,
@@ -207,12 +208,17 @@ impl Progress {
         Ok(Progress { callback, thrown: None })
     }
 
-    /// Reports `done` of `total`, unless the callback has thrown before.
-    pub(crate) fn call(&mut self, done: impl Into<JsValue>, total: impl Into<JsValue>) {
+    /// Reports `done` of `total`; `Break` once the callback has thrown.
+    pub(crate) fn call(&mut self, done: impl Into<JsValue>, total: impl Into<JsValue>) -> ControlFlow<()> {
         if let (Some(f), None) = (&self.callback, &self.thrown) {
             if let Err(e) = f.call2(&JsValue::NULL, &done.into(), &total.into()) {
                 self.thrown = Some(e);
             }
+        }
+        if self.thrown.is_some() {
+            ControlFlow::Break(())
+        } else {
+            ControlFlow::Continue(())
         }
     }
 

@@ -21,8 +21,8 @@ use wasm_bindgen::prelude::*;
 
 /// Every algorithm of `request.config` through the Table 1 protocol on the maps of `request.maps` (the same
 /// report as `grasp-bandit oracle-bandit --json` for the same maps and config). `progress(done, total)` is
-/// called after each algorithm has run on each object; if it throws, it is not called again, and the call
-/// fails with what it threw once the runs are done (the core has no way to be interrupted).
+/// called after each algorithm has run on each object; if it throws, the run stops there and the call fails
+/// with what it threw.
 #[wasm_bindgen(js_name = oracleBandit)]
 pub fn oracle_bandit(
     #[wasm_bindgen(unchecked_param_type = "PartialConfig<OracleBanditRequest> & Pick<OracleBanditRequest, \"maps\">")]
@@ -31,8 +31,10 @@ pub fn oracle_bandit(
 ) -> Result<Ts<OracleBanditReport>, JsError> {
     let request = request_of(&request)?;
     let mut progress = input::Progress::new("progress", &progress)?;
-    let report = oracle_bandit::oracle_bandit(&request, &mut |done, total| progress.call(done, total))?;
+    let report = oracle_bandit::oracle_bandit(&request, &mut |done, total| progress.call(done, total));
+    // A throw stopped the run: what it threw is the error, not `Stopped`.
     progress.finish()?;
+    let report = report?;
     Ok(report.into_ts()?)
 }
 

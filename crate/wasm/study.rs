@@ -10,8 +10,8 @@ use wasm_bindgen::prelude::*;
 
 /// The study of docs/cli.md `study` (the same report as `grasp-bandit study --json` for the same config).
 /// Every field of the config is optional (2000 runs, seed 0, family paper20, the paper's parameters).
-/// `progress(done, total)` is called after every run; if it throws, it is not called again, and the call
-/// fails with what it threw once the runs are done (the core has no way to be interrupted).
+/// `progress(done, total)` is called after every run; if it throws, the study stops there and the call fails
+/// with what it threw.
 #[wasm_bindgen(js_name = runStudy)]
 pub fn run_study(
     #[wasm_bindgen(unchecked_optional_param_type = "PartialConfig<StudyConfig>")] config: JsValue,
@@ -22,8 +22,10 @@ pub fn run_study(
     given.field("params").check(config.params.validate())?;
     given.check(config.validate())?;
     let mut progress = input::Progress::new("progress", &progress)?;
-    let report = study::run_study(&config, |done, total| progress.call(done, total))?;
+    let report = study::run_study(&config, |done, total| progress.call(done, total));
+    // A throw stopped the study: what it threw is the error, not `Stopped`.
     progress.finish()?;
+    let report = report?;
     // A seed above 2^53 - 1 (given as a BigInt) is no exact Number: the report gives it back as a BigInt.
     let serializer = serde_wasm_bindgen::Serializer::new()
         .serialize_large_number_types_as_bigints(report.seed > input::MAX_SAFE_INTEGER as u64);
