@@ -19,8 +19,7 @@
 //! our per-step work is included, and the scene's build counts to the first step of the descent).
 
 use grasp_bandit::grasp::GraspCell;
-use grasp_bandit::objects::by_id;
-use grasp_bandit::objects::ObjectShapes;
+use grasp_bandit::objects::{by_id, ObjectShapes};
 use grasp_bandit::session::perceived_height_m;
 use grasp_bandit::trial::{pick_observed, Stage, TrialSettings};
 use std::collections::BTreeMap;

@@ -129,8 +129,8 @@ pub fn pick_shapes(
 
 /// [`pick_shapes`] that tells `after_step` the [`Stage`] and the length (seconds) of every world step once
 /// it is taken (a stage's steps include its settling holds; the rest after a failure counts to the failed
-/// stage), e.g. to time
-/// the stages (`examples/trial_cost.rs --stages`, docs/benchmarks.md). Gives the same record as [`pick`].
+/// stage), e.g. to time the stages (`examples/trial_cost.rs --stages`, docs/benchmarks.md). Gives the same
+/// record as [`pick`].
 pub fn pick_observed(
     shapes: &ObjectShapes<'_>,
     grasp: GraspCell,
