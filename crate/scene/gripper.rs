@@ -28,6 +28,7 @@
 //! Palm frame: origin midway between the two pad faces at their lower ends (the fingertips), +x the closing
 //! direction (the left finger sits at -x, the right at +x), +z up.
 
+use super::contact::PadTorsion;
 use rapier3d::prelude::*;
 use serde::{Deserialize, Serialize};
 
@@ -36,8 +37,10 @@ use serde::{Deserialize, Serialize};
 #[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
 pub enum PadKind {
-    /// Rethink's `basic_soft_tip`: a flat 16 x 37 mm rubber pad, 7 mm thick; rubber friction against the
-    /// object's material and the rubber's give on curved surfaces (see [`crate::scene::contact`]).
+    /// Rethink's `basic_soft_tip`: a flat 16 x 37 mm rubber pad, 7 mm thick, with rubber's friction against
+    /// the object's material and the twist resistance of a uniformly pressed patch
+    /// ([`crate::scene::contact`]). The pad itself is rigid: its give on a curved surface is not modelled
+    /// (docs/physics.md, "Pads"); a compliant part (a squeeze bulb) gives instead.
     #[default]
     Rubber,
     /// The earlier hard-finger model, kept for comparison (docs/physics.md, sensitivity): a hard round 2 cm
@@ -70,6 +73,9 @@ pub struct GripperSpec {
     pub finger_mass_kg: f32,
     /// Speed of each finger while closing or opening, m/s.
     pub finger_speed_m_s: f32,
+    /// How the rubber pads' contact patches resist twist (unused by the hard round fingers, whose
+    /// contacts are lines).
+    pub torsion: PadTorsion,
 }
 
 /// Finger travel of the Rethink electric gripper, metres (`rethink_electric_gripper.xacro`, joint limit
@@ -119,6 +125,7 @@ impl GripperSpec {
             // Not documented in newtons or m/s; an assumption (docs/physics.md): the 20.8 mm stroke in about
             // 0.2 s.
             finger_speed_m_s: 0.1,
+            torsion: PadTorsion::Patch,
         };
         match pad {
             PadKind::Rubber => rubber,

@@ -11,7 +11,7 @@ mod pick_scene;
 pub mod table;
 pub mod world;
 
-pub use contact::{PadContacts, PartSurface};
+pub use contact::{PadContacts, PadTorsion, PartSurface};
 pub use gripper::{FingerCommand, Gripper, GripperSpec, PadKind, PalmPose};
 pub use pick_scene::{Scene, RELEASE_HEIGHT_M};
 pub use world::SceneSettings;

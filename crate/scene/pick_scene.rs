@@ -79,6 +79,7 @@ impl Scene {
                 .collect(),
             grip_force_n: 0.0,
             squeezing: false,
+            torsion: gripper.spec.torsion,
         };
         Self {
             world,

@@ -1,6 +1,6 @@
 //! Settings of a pick trial, with defaults and validation.
 
-use crate::scene::{GripperSpec, PadKind, SceneSettings};
+use crate::scene::{GripperSpec, PadKind, PadTorsion, SceneSettings};
 use serde::{Deserialize, Serialize};
 
 /// Baxter's default holding force, a fraction of the gripper's full force: `holding_force` 30 percent in
@@ -36,6 +36,9 @@ pub struct TrialSettings {
     pub servo_noise_rad: f32,
     /// The fingertips: Rethink's rubber soft tip, or the hard round finger of the earlier model.
     pub pad: PadKind,
+    /// How the rubber pads' contact patches resist twist: a uniformly pressed patch, or rapier's corner
+    /// points (the earlier model, for the sensitivity table).
+    pub pad_torsion: PadTorsion,
     /// Squeeze of each finger, newtons: Baxter's default holding force, [`HOLDING_FORCE_FRACTION`] of
     /// [`FULL_FORCE_N`].
     pub grip_force_n: f32,
@@ -68,6 +71,7 @@ impl Default for TrialSettings {
             servo_noise_m: 0.003,
             servo_noise_rad: 3.0f32.to_radians(),
             pad: PadKind::Rubber,
+            pad_torsion: PadTorsion::Patch,
             grip_force_n: HOLDING_FORCE_FRACTION * FULL_FORCE_N,
             timestep_s: scene.timestep_s,
             solver_iterations: scene.solver_iterations,
@@ -154,7 +158,7 @@ impl TrialSettings {
 
     /// The gripper these settings put on the arm.
     pub fn gripper(&self) -> GripperSpec {
-        GripperSpec::baxter(self.pad)
+        GripperSpec { torsion: self.pad_torsion, ..GripperSpec::baxter(self.pad) }
     }
 
     /// The scene's solver settings.
