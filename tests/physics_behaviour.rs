@@ -30,9 +30,10 @@ fn run(object: &str, ix: usize, iy: usize, o: usize) -> Vec<TrialRecord> {
     run_with(object, ix, iy, o, &TrialSettings::default())
 }
 
-/// The earlier model: hard round fingers and the 0.25 s half-strokes of the old shake.
+/// The earlier model: hard round fingers and the old shake, whose 0.25 s cosine half-strokes peaked at
+/// 1.26 m/s and 15.8 m/s^2: here the full speed ratio (1.25 m/s) and a 15.8 m/s^2 limit, 0.24 s.
 fn old_model() -> TrialSettings {
-    TrialSettings { pad: PadKind::HardRound, shake_half_stroke_s: 0.25, ..TrialSettings::default() }
+    TrialSettings { pad: PadKind::HardRound, speed_ratio: 1.0, arm_accel_m_s2: 15.8, ..TrialSettings::default() }
 }
 
 fn successes(records: &[TrialRecord]) -> usize {

@@ -3,7 +3,9 @@
 
 use grasp_bandit::grasp::{GraspCell, GraspError};
 use grasp_bandit::objects::{by_id, ObjectError, ObjectShapes};
+use grasp_bandit::scene::PalmPose;
 use grasp_bandit::session::perceived_height_m;
+use grasp_bandit::trial::trajectory::{Limits, Move};
 use grasp_bandit::trial::{
     pick, pick_many, pick_observed, FailureReason, Stage, TrialError, TrialRecord, TrialSettings,
 };
@@ -145,6 +147,11 @@ fn bad_settings_and_grasps_are_typed_errors() {
     assert_eq!(bad(TrialSettings { solver_iterations: 0, ..Default::default() }), "solver_iterations");
     assert_eq!(bad(TrialSettings { prediction_distance_m: 0.0, ..Default::default() }), "prediction_distance_m");
     assert_eq!(bad(TrialSettings { prediction_distance_m: 0.1, ..Default::default() }), "prediction_distance_m");
+    assert_eq!(bad(TrialSettings { speed_ratio: 0.0, ..Default::default() }), "speed_ratio");
+    assert_eq!(bad(TrialSettings { speed_ratio: 1.5, ..Default::default() }), "speed_ratio");
+    assert_eq!(bad(TrialSettings { speed_ratio: f32::NAN, ..Default::default() }), "speed_ratio");
+    assert_eq!(bad(TrialSettings { arm_accel_m_s2: 0.0, ..Default::default() }), "arm_accel_m_s2");
+    assert_eq!(bad(TrialSettings { arm_accel_m_s2: f32::NAN, ..Default::default() }), "arm_accel_m_s2");
     let out_of_grid = GraspCell { ix: 21, iy: 0, orientation: 0 };
     assert_eq!(
         pick(&ruler, out_of_grid, 0.005, &TrialSettings::default(), 0, false),
@@ -176,4 +183,29 @@ fn pick_many_uses_consecutive_seeds() {
     );
     let json = serde_json::to_value(&report).unwrap();
     assert!(json["trials"][0]["stage"].is_string() && json["successes"].is_number());
+}
+
+/// The shake's 0.2 m half-stroke: at the SDK's ratio 0.3 the hand reaches its 0.375 m/s cap and takes
+/// `d / v + v / a`; at the full ratio (1.25 m/s) the 4 m/s^2 limit turns it back before the cap, in
+/// `2 sqrt(d / a)`.
+#[wasm_bindgen_test(unsupported = test)]
+fn the_shake_half_stroke_takes_what_the_speed_cap_and_the_acceleration_allow() {
+    let start = PalmPose { x_m: 0.0, y_m: 0.0, z_m: 0.1, closing_rad: 0.0 };
+    let half_stroke_s = |s: &TrialSettings| {
+        Move::vertical(start, s.shake_stroke_m, Limits { speed_m_s: s.arm_speed_m_s(), accel_m_s2: s.arm_accel_m_s2 })
+            .duration_s
+    };
+    let sdk = TrialSettings::default();
+    let (d, a) = (sdk.shake_stroke_m, sdk.arm_accel_m_s2);
+    assert_eq!((sdk.speed_ratio, d, a), (0.3, 0.2, 4.0));
+    let v = sdk.arm_speed_m_s();
+    assert!((v - 0.375).abs() < 1e-6, "cap at 0.3: {v} m/s");
+    assert!(d > v * v / a, "reaches the cap");
+    assert!((half_stroke_s(&sdk) - (d / v + v / a)).abs() < 1e-6);
+    assert!((half_stroke_s(&sdk) - 0.627).abs() < 1e-3, "{} s", half_stroke_s(&sdk));
+    let full = TrialSettings { speed_ratio: 1.0, ..sdk };
+    let v = full.arm_speed_m_s();
+    assert!((v - 1.25).abs() < 1e-6 && d < v * v / a, "cap at 1.0: {v} m/s, not reached");
+    assert!((half_stroke_s(&full) - 2.0 * (d / a).sqrt()).abs() < 1e-6);
+    assert!((half_stroke_s(&full) - 0.447).abs() < 1e-3, "{} s", half_stroke_s(&full));
 }

@@ -1,4 +1,4 @@
-//! Baxter's left arm, for the speed of the shake: forward kinematics from the URDF's joint table, a
+//! Baxter's left arm, for the speed of the hand: forward kinematics from the URDF's joint table, a
 //! straight-down inverse kinematics, and the time Baxter's joint position controller takes for a vertical
 //! move of the end effector at a joint position speed ratio.
 //!
@@ -6,11 +6,13 @@
 //! to `left_endpoint`: origins and `velocity` limits, 2.5 rad/s for S0..E1 and 5.0 rad/s for W0..W2);
 //! `baxter_interface` `Limb.set_joint_position_speed` ("The default ratio is 0.3"). Ein (Feb 2015) sets
 //! no ratio, and moves by position-mode joint commands, so each joint moves at most at 0.3 of its limit.
-//! The time of a move is the slowest joint's `|dq| / (ratio * limit)`. The controller's acceleration is
-//! not documented; the trial keeps its cosine (zero speed at both ends) profile over that time.
+//! The time of a move at full speed is the slowest joint's `|dq| / (ratio * limit)`; the trial turns that
+//! into the hand's speed cap, [`HAND_SPEED_AT_FULL_RATIO_M_S`] times the ratio. The controller's
+//! acceleration is not documented: the trial's is an assumption
+//! ([`crate::trial::settings::ASSUMED_ARM_ACCEL_M_S2`]).
 //!
-//! f64 and `libm` (same bits natively and in wasm); used by the settings' derivation test and
-//! docs/physics.md, not inside a pick.
+//! f64 and `libm` (same bits natively and in wasm); the kinematics serve the tests that check the two
+//! constants below and docs/physics.md, not a pick.
 
 /// One revolute joint: the URDF origin (roll, pitch, yaw; x, y, z) from the parent link and the
 /// velocity limit, rad/s. Every joint turns about its own z.
@@ -162,6 +164,21 @@ pub fn vertical_move_s(from_m: [f64; 3], dz_m: f64, speed_ratio: f64) -> Option<
 /// lift before the shake (h2r/ein 067f202e `ein.cpp`).
 pub const SHAKE_START_M: [f64; 3] = [0.646, 0.254, -0.177 + 0.07 + 0.10];
 
+/// How far the limiting joint, S1, turns for Ein's +0.2 m shake stroke from [`SHAKE_START_M`], radians
+/// (the straight-down inverse kinematics; E1 turns 0.04 and W1 0.36, whose limit is twice S1's). Checked
+/// against [`vertical_move_s`] by a test.
+pub const SHAKE_S1_TURN_RAD: f64 = 0.40;
+
+/// The stroke that [`SHAKE_S1_TURN_RAD`] is for, metres (Ein's shake).
+pub const SHAKE_STROKE_M: f64 = 0.2;
+
+/// The hand's speed along a vertical move at a joint position speed ratio of 1, m/s: the shake's stroke
+/// over the time S1 takes for it at its full limit (0.2 m x 2.5 rad/s / 0.40 rad = 1.25 m/s; 0.375 m/s
+/// at the SDK's 0.3). Taken as the hand's speed cap for every vertical move of the trial: the joints'
+/// turns grow about in proportion to the travel near this pose.
+pub const HAND_SPEED_AT_FULL_RATIO_M_S: f32 =
+    (SHAKE_STROKE_M * JOINTS[1].velocity_limit_rad_s / SHAKE_S1_TURN_RAD) as f32;
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -174,10 +191,15 @@ mod tests {
     }
 
     #[test]
-    fn the_shake_half_stroke_comes_from_s1_at_the_sdk_speed_ratio() {
-        let (t, joint) = vertical_move_s(SHAKE_START_M, 0.2, SDK_DEFAULT_SPEED_RATIO).expect("in reach");
-        assert_eq!(JOINTS[joint].name, "left_s1");
-        let settings = f64::from(crate::trial::settings::BAXTER_SHAKE_HALF_STROKE_S);
-        assert!((t - settings).abs() / settings < 0.01, "derived {t} s, settings {settings} s");
+    fn the_hand_speed_comes_from_s1_at_the_shake_stroke() {
+        for ratio in [SDK_DEFAULT_SPEED_RATIO, 1.0] {
+            let (t, joint) = vertical_move_s(SHAKE_START_M, SHAKE_STROKE_M, ratio).expect("in reach");
+            assert_eq!(JOINTS[joint].name, "left_s1");
+            let turn_rad = t * ratio * JOINTS[joint].velocity_limit_rad_s;
+            assert!((turn_rad - SHAKE_S1_TURN_RAD).abs() < 0.005, "S1 turns {turn_rad} rad");
+            let speed = SHAKE_STROKE_M / t;
+            let cap = ratio * f64::from(HAND_SPEED_AT_FULL_RATIO_M_S);
+            assert!((speed - cap).abs() / cap < 0.015, "derived {speed} m/s, cap {cap} m/s at ratio {ratio}");
+        }
     }
 }

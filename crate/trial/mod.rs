@@ -5,7 +5,8 @@
 //!    never below the table (the robot knows only its scan, not the object), a position-controlled move
 //!    that stops if the wrist is pushed back (it landed on the object); close the fingers with a force
 //!    limit and detect "gripping" from the finger gap (not fully closed).
-//! 3. Lift, then shake: 0.20 m up and down twice at the speed of Baxter's joint position controller.
+//! 3. Lift, then shake: 0.20 m up and down twice at the speed of Baxter's joint position controller
+//!    (its speed ratio's cap, an assumed acceleration limit: [`trajectory`]).
 //!    Still gripping and off the table -> held.
 //! 4. Lower, open, move away: if the object still hangs on the gripper it is stuck (a failure).
 //!

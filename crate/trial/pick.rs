@@ -5,8 +5,7 @@ use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64Mcg;
 use rapier3d::prelude::*;
 
-use super::settings;
-use super::trajectory::Move;
+use super::trajectory::{Limits, Move};
 use super::{BodyPose, FailureReason, PoseFrame, SettingError, Stage, TrialError, TrialRecord, TrialSettings};
 use crate::grasp::GraspCell;
 use crate::objects::{ObjectShapes, ObjectSpec};
@@ -42,22 +41,12 @@ pub const RESET_ROTATION_RAD: f32 = 0.35;
 const GUARDED_STEP_S: f32 = 1.0 / 240.0;
 /// How far the wrist backs off after the guarded descent stopped on contact, metres.
 const DESCENT_BACK_OFF_M: f32 = 0.003;
-/// Speed of the guarded descent, m/s (an assumption, as in the earlier hard-finger model). Slower than the arm's pace below:
-/// the kinematic palm cannot give like Baxter's series-elastic arm when a fingertip lands on the object,
-/// and at 0.37 m/s the contact solver pushed the 2-3 mm a step sinks in out at up to 3 m/s (the soak
-/// test's packing tape flew off the table).
+/// Speed cap of the guarded descent, m/s (an assumption, as in the earlier hard-finger model), with the
+/// arm's acceleration limit, and never above the arm's cap. Slower than the arm's other moves: the
+/// kinematic palm cannot give like Baxter's series-elastic arm when a fingertip lands on the object, and
+/// at 0.37 m/s the contact solver pushed the 2-3 mm a step sinks in out at up to 3 m/s (the soak test's
+/// packing tape flew off the table).
 const DESCENT_SPEED_M_S: f32 = 0.2;
-/// Seconds per metre of the arm's other vertical moves (lift, lowering, retreat): the pace of Ein's
-/// shake, which is Baxter's joint position control at the SDK's speed ratio
-/// ([`settings::BAXTER_SHAKE_HALF_STROKE_S`] for [`settings::EIN_SHAKE_STROKE_M`]); the joints' travel
-/// grows with the distance, so the time does too. At least [`MIN_MOVE_S`].
-const ARM_S_PER_M: f32 = settings::BAXTER_SHAKE_HALF_STROKE_S / settings::EIN_SHAKE_STROKE_M;
-const MIN_MOVE_S: f32 = 0.05;
-
-/// The duration of an arm move over `distance_m`.
-fn arm_move_s(distance_m: f32) -> f32 {
-    (distance_m.abs() * ARM_S_PER_M).max(MIN_MOVE_S)
-}
 /// Time the fingers get to close or open, seconds: 0.1 m/s per finger covers its 19 mm of travel in
 /// 0.19 s, and the squeeze settles in the rest (assumptions, like the holds below).
 const CLOSE_S: f32 = 0.35;
@@ -204,12 +193,13 @@ impl<'a> Pick<'a> {
 
             // 2. Descent to Ein's grasp height (guarded: the arm stops if pushed back).
             let grip_z = (self.model_height_m - s.grasp_below_model_m).max(MIN_FINGERTIP_HEIGHT_M);
-            let descent = Move::new(hover, PalmPose { z_m: grip_z, ..hover }, (hover.z_m - grip_z) / DESCENT_SPEED_M_S);
-            if self.follow_guarded(descent) {
+            let arm = Limits { speed_m_s: s.arm_speed_m_s(), accel_m_s2: s.arm_accel_m_s2 };
+            let descending = Limits { speed_m_s: arm.speed_m_s.min(DESCENT_SPEED_M_S), ..arm };
+            if self.follow_guarded(Move::new(hover, PalmPose { z_m: grip_z, ..hover }, descending)) {
                 // Landed on something: back off so the kinematic wrist does not keep pressing it into
                 // the table (the real arm stops and releases the push the same way).
                 let here = self.palm;
-                self.follow(Move::vertical(here, DESCENT_BACK_OFF_M, 0.05));
+                self.follow(Move::vertical(here, DESCENT_BACK_OFF_M, arm));
             }
 
             self.stage = Stage::Close;
@@ -223,16 +213,16 @@ impl<'a> Pick<'a> {
 
             // 3. Lift and shake.
             self.stage = Stage::Lift;
-            self.follow(Move::vertical(grip_pose, s.lift_m, arm_move_s(s.lift_m)));
+            self.follow(Move::vertical(grip_pose, s.lift_m, arm));
             if !self.held() {
                 break 'trial (Stage::Lift, Some(FailureReason::SlippedOnLift));
             }
             let lifted = self.palm;
             self.stage = Stage::Shake;
             for _ in 0..2 {
-                self.follow(Move::vertical(lifted, s.shake_stroke_m, s.shake_half_stroke_s));
+                self.follow(Move::vertical(lifted, s.shake_stroke_m, arm));
                 let top = self.palm;
-                self.follow(Move::vertical(top, -s.shake_stroke_m, s.shake_half_stroke_s));
+                self.follow(Move::vertical(top, -s.shake_stroke_m, arm));
             }
             self.hold(HOLD_AFTER_SHAKE_S);
             if !self.held() {
@@ -245,18 +235,14 @@ impl<'a> Pick<'a> {
             self.stage = Stage::Release;
             let here = self.palm;
             self.follow_until(
-                Move::new(
-                    here,
-                    PalmPose { z_m: grip_pose.z_m + 0.002, ..grip_pose },
-                    arm_move_s(here.z_m - grip_pose.z_m),
-                ),
+                Move::new(here, PalmPose { z_m: grip_pose.z_m + 0.002, ..grip_pose }, arm),
                 Scene::object_touches_table,
             );
             self.scene.command(FingerCommand::Open { force_n });
             self.hold(OPEN_S);
             let low = self.palm;
             let away = PalmPose { z_m: hover.z_m + RETREAT_CLEARANCE_M, ..low };
-            self.follow(Move::new(low, away, arm_move_s(away.z_m - low.z_m)));
+            self.follow(Move::new(low, away, arm));
             self.hold(SETTLE_S);
             if self.scene.object_bottom_m() > LIFTED_CLEARANCE_M {
                 break 'trial (Stage::Release, Some(FailureReason::Stuck));

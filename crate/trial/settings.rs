@@ -1,5 +1,6 @@
 //! Settings of a pick trial, with defaults and validation.
 
+use super::arm;
 use crate::scene::{GripperSpec, PadKind, SceneSettings};
 use serde::{Deserialize, Serialize};
 
@@ -18,10 +19,14 @@ pub const FULL_FORCE_N: f32 = 30.0;
 pub const EIN_GRASP_BELOW_MODEL_M: f32 = 0.04;
 /// Ein's shake: the end effector jumps +0.2 m and back, twice (`shake it up and down`, h2r/ein 067f202e).
 pub const EIN_SHAKE_STROKE_M: f32 = 0.20;
-/// Duration of one 0.2 m half-stroke of the shake at Baxter's default joint position speed ratio, seconds:
-/// the shoulder pitch joint S1 turns 0.40 rad for it at 0.3 x 2.5 rad/s (the limiting joint; computed by
-/// [`crate::trial::arm`] from `baxter_description/urdf/baxter.urdf`, and checked there by a test).
-pub const BAXTER_SHAKE_HALF_STROKE_S: f32 = 0.54;
+/// The hand's acceleration limit, m/s^2: ASSUMED. No source gives the acceleration of Baxter's joint
+/// position controller. MoveIt's `max_acceleration` 1.0 rad/s^2 (`RethinkRobotics/baxter_simulator`,
+/// `baxter_moveit_config/config/joint_limits.yaml`) is a planner's setting, and the authors' lab's copy
+/// (`h2r/baxter_h2r_packages`, same file) sets `has_acceleration_limits: false`; Rethink's SDK wiki says
+/// only that the joints are series elastic and the motor loop runs at 1 kHz. 4.0 m/s^2 (about 0.4 g) was
+/// chosen before any result with it was seen: between the earlier cosine shake's 3.4 m/s^2 peak and its
+/// lift's 6.8 m/s^2, one limit for every move, so the lift is no longer harder than the shake.
+pub const ASSUMED_ARM_ACCEL_M_S2: f32 = 4.0;
 
 /// Everything a trial depends on besides the object, the grasp and the seed. Plain data; use
 /// [`TrialSettings::validate`] before running.
@@ -50,10 +55,13 @@ pub struct TrialSettings {
     pub lift_m: f32,
     /// Stroke of each shake movement (up, down, twice), metres.
     pub shake_stroke_m: f32,
-    /// Duration of one half-stroke of the shake, seconds, with a cosine profile (zero speed at both
-    /// ends; peak acceleration `(pi / t)^2 * stroke / 2`): [`BAXTER_SHAKE_HALF_STROKE_S`], 3.4 m/s^2 at
-    /// 0.2 m. An earlier model used 0.25 s (15.8 m/s^2), from no source.
-    pub shake_half_stroke_s: f32,
+    /// Baxter's joint position speed ratio, above 0 and at most 1: the SDK's default 0.3
+    /// ([`arm::SDK_DEFAULT_SPEED_RATIO`]), which Ein's Feb 2015 version leaves in force; its June 2015
+    /// version sets full speed (1.0) before the shake. The hand's speed cap is the ratio times
+    /// [`arm::HAND_SPEED_AT_FULL_RATIO_M_S`] ([`TrialSettings::arm_speed_m_s`]).
+    pub speed_ratio: f32,
+    /// The hand's acceleration limit in every arm move, m/s^2: [`ASSUMED_ARM_ACCEL_M_S2`].
+    pub arm_accel_m_s2: f32,
     /// Rate at which body poses are recorded when asked for, Hz.
     pub pose_sample_hz: f32,
     /// Gap below which colliders get speculative contacts, metres ([`SceneSettings::prediction_distance_m`]:
@@ -74,7 +82,8 @@ impl Default for TrialSettings {
             grasp_below_model_m: EIN_GRASP_BELOW_MODEL_M,
             lift_m: 0.10,
             shake_stroke_m: EIN_SHAKE_STROKE_M,
-            shake_half_stroke_s: BAXTER_SHAKE_HALF_STROKE_S,
+            speed_ratio: arm::SDK_DEFAULT_SPEED_RATIO as f32,
+            arm_accel_m_s2: ASSUMED_ARM_ACCEL_M_S2,
             pose_sample_hz: 30.0,
             prediction_distance_m: scene.prediction_distance_m,
         }
@@ -97,7 +106,7 @@ impl TrialSettings {
     /// Checks every field; NaN and infinities are rejected everywhere.
     pub fn validate(&self) -> Result<(), SettingError> {
         let spec = self.gripper();
-        let checks: [(&'static str, f64, bool, &'static str); 11] = [
+        let checks: [(&'static str, f64, bool, &'static str); 12] = [
             ("servo_noise_m", self.servo_noise_m as f64, (0.0..=0.02).contains(&self.servo_noise_m), "0 to 0.02 m"),
             (
                 "servo_noise_rad",
@@ -126,12 +135,8 @@ impl TrialSettings {
             ),
             ("lift_m", self.lift_m as f64, self.lift_m > 0.02 && self.lift_m <= 0.5, "above 0.02 and at most 0.5 m"),
             ("shake_stroke_m", self.shake_stroke_m as f64, (0.0..=0.5).contains(&self.shake_stroke_m), "0 to 0.5 m"),
-            (
-                "shake_half_stroke_s",
-                self.shake_half_stroke_s as f64,
-                self.shake_half_stroke_s >= 0.05 && self.shake_half_stroke_s <= 5.0,
-                "0.05 to 5 s",
-            ),
+            ("speed_ratio", self.speed_ratio as f64, self.speed_ratio > 0.0 && self.speed_ratio <= 1.0, "above 0 and at most 1"),
+            ("arm_accel_m_s2", self.arm_accel_m_s2 as f64, (0.5..=50.0).contains(&self.arm_accel_m_s2), "0.5 to 50 m/s^2"),
             (
                 "pose_sample_hz",
                 self.pose_sample_hz as f64,
@@ -150,6 +155,11 @@ impl TrialSettings {
             Some((name, value, _, expected)) => Err(SettingError { name, value, expected }),
             None => Ok(()),
         }
+    }
+
+    /// The hand's speed cap in the arm's moves, m/s: [`Self::speed_ratio`] of the speed at full ratio.
+    pub fn arm_speed_m_s(&self) -> f32 {
+        self.speed_ratio * arm::HAND_SPEED_AT_FULL_RATIO_M_S
     }
 
     /// The gripper these settings put on the arm.

@@ -102,7 +102,7 @@ test("errors in config objects name the field, the value and what is allowed", (
   throwsExactly(() => api.evaluateObject({ object: "mug", params: { k: "0.8" } }), 'config.params.k must be a number, got "0.8"');
   throwsExactly(() => api.evaluateObject({ object: "mug", params: { kk: 0.8 } }), 'config.params has no field "kk"; its fields are k, accept, reject, epsilon, max_tries');
   throwsExactly(() => api.evaluateObject({ object: "mug", algorithm: "greedy" }), 'config.algorithm must be one of "pcb", "ocb", "ocb-tight", "thompson", "uniform", "hdoc", "neighbour-pcb", got "greedy"');
-  throwsExactly(() => new api.LearningSession({ trial: { grip_force: 1 } }), 'config.trial has no field "grip_force"; its fields are servo_noise_m, servo_noise_rad, pad, grip_force_n, timestep_s, solver_iterations, grasp_below_model_m, lift_m, shake_stroke_m, shake_half_stroke_s, pose_sample_hz, prediction_distance_m');
+  throwsExactly(() => new api.LearningSession({ trial: { grip_force: 1 } }), 'config.trial has no field "grip_force"; its fields are servo_noise_m, servo_noise_rad, pad, grip_force_n, timestep_s, solver_iterations, grasp_below_model_m, lift_m, shake_stroke_m, speed_ratio, arm_accel_m_s2, pose_sample_hz, prediction_distance_m');
   throwsExactly(() => new api.LearningSession({ trial: { solver_iterations: 0.5 } }), "config.trial.solver_iterations must be a whole number from 0 to 4294967295, got 0.5");
   throwsExactly(() => api.policyTable({ max_count: [] }), "request.max_count must be a number, got an empty array");
   throwsExactly(() => api.replay({ prior: [0.5] }), "request.outcomes must be given (it has no default), got undefined");
