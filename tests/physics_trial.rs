@@ -185,8 +185,8 @@ fn pick_many_uses_consecutive_seeds() {
     assert!(json["trials"][0]["stage"].is_string() && json["successes"].is_number());
 }
 
-/// The shake's 0.2 m half-stroke: at the SDK's ratio 0.3 the hand reaches its 0.375 m/s cap and takes
-/// `d / v + v / a`; at the full ratio (1.25 m/s) the 4 m/s^2 limit turns it back before the cap, in
+/// The shake's 0.2 m half-stroke: at the SDK's ratio 0.3 the hand reaches its 0.372 m/s cap and takes
+/// `d / v + v / a`; at the full ratio (1.24 m/s) the 4 m/s^2 limit turns it back before the cap, in
 /// `2 sqrt(d / a)`.
 #[wasm_bindgen_test(unsupported = test)]
 fn the_shake_half_stroke_takes_what_the_speed_cap_and_the_acceleration_allow() {
@@ -199,13 +199,13 @@ fn the_shake_half_stroke_takes_what_the_speed_cap_and_the_acceleration_allow() {
     let (d, a) = (sdk.shake_stroke_m, sdk.arm_accel_m_s2);
     assert_eq!((sdk.speed_ratio, d, a), (0.3, 0.2, 4.0));
     let v = sdk.arm_speed_m_s();
-    assert!((v - 0.375).abs() < 1e-6, "cap at 0.3: {v} m/s");
+    assert!((v - 0.3722).abs() < 1e-4, "cap at 0.3: {v} m/s");
     assert!(d > v * v / a, "reaches the cap");
     assert!((half_stroke_s(&sdk) - (d / v + v / a)).abs() < 1e-6);
-    assert!((half_stroke_s(&sdk) - 0.627).abs() < 1e-3, "{} s", half_stroke_s(&sdk));
+    assert!((half_stroke_s(&sdk) - 0.630).abs() < 1e-3, "{} s", half_stroke_s(&sdk));
     let full = TrialSettings { speed_ratio: 1.0, ..sdk };
     let v = full.arm_speed_m_s();
-    assert!((v - 1.25).abs() < 1e-6 && d < v * v / a, "cap at 1.0: {v} m/s, not reached");
+    assert!((v - 1.2407).abs() < 1e-4 && d < v * v / a, "cap at 1.0: {v} m/s, not reached");
     assert!((half_stroke_s(&full) - 2.0 * (d / a).sqrt()).abs() < 1e-6);
     assert!((half_stroke_s(&full) - 0.447).abs() < 1e-3, "{} s", half_stroke_s(&full));
 }

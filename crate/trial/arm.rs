@@ -165,15 +165,15 @@ pub fn vertical_move_s(from_m: [f64; 3], dz_m: f64, speed_ratio: f64) -> Option<
 pub const SHAKE_START_M: [f64; 3] = [0.646, 0.254, -0.177 + 0.07 + 0.10];
 
 /// How far the limiting joint, S1, turns for Ein's +0.2 m shake stroke from [`SHAKE_START_M`], radians
-/// (the straight-down inverse kinematics; E1 turns 0.04 and W1 0.36, whose limit is twice S1's). Checked
-/// against [`vertical_move_s`] by a test.
-pub const SHAKE_S1_TURN_RAD: f64 = 0.40;
+/// (the straight-down inverse kinematics gives 0.4033; E1 turns 0.04 and W1 0.36, whose limit is twice
+/// S1's). Checked against [`vertical_move_s`] by a test.
+pub const SHAKE_S1_TURN_RAD: f64 = 0.403;
 
 /// The stroke that [`SHAKE_S1_TURN_RAD`] is for, metres (Ein's shake).
 pub const SHAKE_STROKE_M: f64 = 0.2;
 
 /// The hand's speed along a vertical move at a joint position speed ratio of 1, m/s: the shake's stroke
-/// over the time S1 takes for it at its full limit (0.2 m x 2.5 rad/s / 0.40 rad = 1.25 m/s; 0.375 m/s
+/// over the time S1 takes for it at its full limit (0.2 m x 2.5 rad/s / 0.403 rad = 1.24 m/s; 0.372 m/s
 /// at the SDK's 0.3). Taken as the hand's speed cap for every vertical move of the trial: the joints'
 /// turns grow about in proportion to the travel near this pose.
 pub const HAND_SPEED_AT_FULL_RATIO_M_S: f32 =
@@ -196,10 +196,10 @@ mod tests {
             let (t, joint) = vertical_move_s(SHAKE_START_M, SHAKE_STROKE_M, ratio).expect("in reach");
             assert_eq!(JOINTS[joint].name, "left_s1");
             let turn_rad = t * ratio * JOINTS[joint].velocity_limit_rad_s;
-            assert!((turn_rad - SHAKE_S1_TURN_RAD).abs() < 0.005, "S1 turns {turn_rad} rad");
+            assert!((turn_rad - SHAKE_S1_TURN_RAD).abs() < 0.0005, "S1 turns {turn_rad} rad");
             let speed = SHAKE_STROKE_M / t;
             let cap = ratio * f64::from(HAND_SPEED_AT_FULL_RATIO_M_S);
-            assert!((speed - cap).abs() / cap < 0.015, "derived {speed} m/s, cap {cap} m/s at ratio {ratio}");
+            assert!((speed - cap).abs() / cap < 0.002, "derived {speed} m/s, cap {cap} m/s at ratio {ratio}");
         }
     }
 }

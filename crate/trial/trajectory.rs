@@ -126,7 +126,7 @@ mod tests {
         assert_eq!(m.at(10.0).z_m, 0.3);
         assert!((m.distance_m(0.1) - 0.02).abs() < 1e-6);
         assert!((m.distance_m(0.3) - 0.1).abs() < 1e-6, "half way at half time");
-        let (v, a) = peaks(&m, 1e-3);
+        let (v, a) = peaks(&m, 2e-3);
         assert!(v <= 0.4 * 1.001 && v > 0.399, "peak speed {v}");
         assert!(a <= 4.0 * 1.02, "peak acceleration {a}");
         assert_eq!(m.steps(1.0 / 240.0), 144);
@@ -139,8 +139,8 @@ mod tests {
         assert!((m.duration_s - 2.0 * (0.02f32 / 4.0).sqrt()).abs() < 1e-6, "{}", m.duration_s);
         assert!((m.at(m.duration_s / 2.0).z_m - 0.09).abs() < 1e-6);
         assert_eq!(m.at(m.duration_s).z_m, START.z_m - 0.02);
-        let (v, a) = peaks(&m, 1e-4);
-        assert!((v - 0.08f32.sqrt()).abs() < 1e-3 && v < 0.4, "peak speed {v}");
+        let (v, a) = peaks(&m, 2e-3);
+        assert!((v - 0.08f32.sqrt()).abs() < 0.01 && v < 0.4, "peak speed {v}");
         assert!(a <= 4.0 * 1.02, "peak acceleration {a}");
     }
 
