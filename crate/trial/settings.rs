@@ -20,7 +20,7 @@ pub const EIN_GRASP_BELOW_MODEL_M: f32 = 0.04;
 /// Ein's shake: the end effector jumps +0.2 m and back, twice (`shake it up and down`, h2r/ein 067f202e).
 pub const EIN_SHAKE_STROKE_M: f32 = 0.20;
 /// The hand's acceleration limit, m/s^2: ASSUMED. No source gives the acceleration of Baxter's joint
-/// position controller. MoveIt's `max_acceleration` 1.0 rad/s^2 (`RethinkRobotics/baxter_simulator`,
+/// position controller. The `MoveIt` limit `max_acceleration` 1.0 rad/s^2 (`RethinkRobotics/baxter_simulator`,
 /// `baxter_moveit_config/config/joint_limits.yaml`) is a planner's setting, and the authors' lab's copy
 /// (`h2r/baxter_h2r_packages`, same file) sets `has_acceleration_limits: false`; Rethink's SDK wiki says
 /// only that the joints are series elastic and the motor loop runs at 1 kHz. 4.0 m/s^2 (about 0.4 g) was
@@ -135,8 +135,18 @@ impl TrialSettings {
             ),
             ("lift_m", self.lift_m as f64, self.lift_m > 0.02 && self.lift_m <= 0.5, "above 0.02 and at most 0.5 m"),
             ("shake_stroke_m", self.shake_stroke_m as f64, (0.0..=0.5).contains(&self.shake_stroke_m), "0 to 0.5 m"),
-            ("speed_ratio", self.speed_ratio as f64, self.speed_ratio > 0.0 && self.speed_ratio <= 1.0, "above 0 and at most 1"),
-            ("arm_accel_m_s2", self.arm_accel_m_s2 as f64, (0.5..=50.0).contains(&self.arm_accel_m_s2), "0.5 to 50 m/s^2"),
+            (
+                "speed_ratio",
+                self.speed_ratio as f64,
+                self.speed_ratio > 0.0 && self.speed_ratio <= 1.0,
+                "above 0 and at most 1",
+            ),
+            (
+                "arm_accel_m_s2",
+                self.arm_accel_m_s2 as f64,
+                (0.5..=50.0).contains(&self.arm_accel_m_s2),
+                "0.5 to 50 m/s^2",
+            ),
             (
                 "pose_sample_hz",
                 self.pose_sample_hz as f64,
