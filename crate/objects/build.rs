@@ -82,12 +82,6 @@ pub fn capsule(centre_m: [f32; 3], axis: Axis, radius_m: f32, length_m: f32, mat
     part(shape, centre_m, axis.rotation_rad(), material, mass_kg)
 }
 
-/// A cone of full height `height_m`, apex towards +`axis`.
-pub fn cone(centre_m: [f32; 3], axis: Axis, radius_m: f32, height_m: f32, material: Material, mass_kg: f32) -> Part {
-    let shape = PartShape::Cone { half_height_m: height_m / 2.0, radius_m };
-    part(shape, centre_m, axis.rotation_rad(), material, mass_kg)
-}
-
 /// A ball.
 pub fn ball(centre_m: [f32; 3], radius_m: f32, material: Material, mass_kg: f32) -> Part {
     part(PartShape::Ball { radius_m }, centre_m, [0.0; 3], material, mass_kg)
@@ -104,6 +98,46 @@ pub fn ellipse_points(cx: f32, cy: f32, z: f32, ax: f32, ay: f32, n: usize) -> V
         .map(|i| {
             let a = TAU * i as f32 / n as f32;
             [cx + ax * libm::cosf(a), cy + ay * libm::sinf(a), z]
+        })
+        .collect()
+}
+
+/// Points of a horizontal rounded rectangle of full size `size_m` centred at `(cx, cy)` at height `z`, its
+/// corners arcs of radius `corner_m` (at most half the shorter side), each sampled with `per_corner + 1`
+/// points.
+pub fn rounded_rect_points(
+    (cx, cy): (f32, f32),
+    z: f32,
+    size_m: [f32; 2],
+    corner_m: f32,
+    per_corner: usize,
+) -> Vec<[f32; 3]> {
+    let (hx, hy) = (size_m[0] / 2.0 - corner_m, size_m[1] / 2.0 - corner_m);
+    let mut points = Vec::with_capacity(4 * (per_corner + 1));
+    for (k, (sx, sy)) in [(1.0, 1.0), (-1.0, 1.0), (-1.0, -1.0), (1.0, -1.0)].into_iter().enumerate() {
+        for i in 0..=per_corner {
+            let a = FRAC_PI_2 * (k as f32 + i as f32 / per_corner as f32);
+            points.push([cx + sx * hx + corner_m * libm::cosf(a), cy + sy * hy + corner_m * libm::sinf(a), z]);
+        }
+    }
+    // A corner's last point is the next one's first where a side has no straight part (a stadium): a
+    // hull's points must be distinct.
+    let close = |a: &[f32; 3], b: &[f32; 3]| (a[0] - b[0]).abs() < 1e-6 && (a[1] - b[1]).abs() < 1e-6;
+    points.dedup_by(|b, a| close(a, b));
+    if points.len() > 1 && close(&points[0], &points[points.len() - 1]) {
+        points.pop();
+    }
+    points
+}
+
+/// Points of an ellipse in the plane x = `x`, centred at `(cy, cz)`, of semi-axes `(ay, az)`, `n` of them,
+/// starting at the top (so with `n` divisible by 4 one point lies at the bottom, for a flat edge to rest
+/// on).
+pub fn yz_ellipse_points(x: f32, (cy, cz): (f32, f32), (ay, az): (f32, f32), n: usize) -> Vec<[f32; 3]> {
+    (0..n)
+        .map(|i| {
+            let a = TAU * i as f32 / n as f32;
+            [x, cy + ay * libm::sinf(a), cz + az * libm::cosf(a)]
         })
         .collect()
 }

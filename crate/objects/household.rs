@@ -1,32 +1,36 @@
 //! Office and household objects: brush, packing tape, marker, bucket, shoe, stamp, whiteout, ruler.
 //!
-//! Dimensions are those of common retail items (measured or from product sheets, rounded to mm); masses
-//! follow from volume and density (wood ~0.65 g/cm^3, solid plastic ~1.0-1.2 g/cm^3) or from typical
-//! product weights.
+//! Every size and mass is docs/objects.md's entry for the object: from a product of that name and kind
+//! where one publishes it, otherwise assumed (each doc comment says which). Masses derived from a volume
+//! use the densities listed there (Engineering ToolBox's wood densities, polymerfacts.com's polymer
+//! chart, CIBSE Guide A's Table 3.36).
 
 use super::build::*;
 use super::{Material, ObjectSpec};
 
-/// A 20 cm wooden school ruler lying flat along x.
+/// A 12-inch hard-maple desk ruler lying flat along x, centred: 304.8 x 25.4 x 6.35 mm.
 ///
-/// The paper's Figure 1 ruler twists out of the gripper when gripped near an end. The workspace is
-/// 21 x 21 cm and the robot searched its inner cells (+-7 cm), so the ruler it gripped "near the end" must
-/// have had its ends inside the scan: a 20 cm ruler (common school size), not a 30 cm one. It lies flat,
-/// as a ruler does on a table; at 5 mm (a thick wooden ruler) its long edges are tall enough to be pinched
-/// across its 3 cm width by fingers that reach the table. A pinch on a 5 mm strip has little lever against
-/// the turning moment of the ruler's weight, which is what lets an off-centre grip twist out.
-/// 20 x 3 x 0.5 cm of wood = 30 cm^3 at 0.65 g/cm^3 = 20 g.
+/// Length and width are the standard ruler's, 12 in by about 1 in (measuringhow.com, "What is the size of
+/// a ruler?"); the 1/4 in section and hard maple are a maker's rule's (Lost Art Press, "24" Joiner's
+/// Rule", 1/4 x 1 x 24 in). No ruler's mass was found: 49.2 cm^3 of maple at 620-750 kg/m^3
+/// (Engineering ToolBox, "Wood Species - Densities") is 31-37 g, 34 g at the middle. Longer than the
+/// 21 cm scan: each end's last 47 mm lies outside it, and the grid's farthest grasps (+-70 mm) are 70 mm
+/// from its centre of mass and 82 mm from its ends, the scan's "near the end" of Figure 1 (docs/objects.md,
+/// entry 27).
 pub fn ruler() -> ObjectSpec {
+    const INCH_M: f32 = 0.0254;
+    let size_m = [12.0 * INCH_M, INCH_M, 0.25 * INCH_M];
     spec(
         "Ruler",
         Material::Wood,
-        "20 cm wooden ruler, 3 cm wide and 5 mm thick, lying flat along x",
-        vec![cuboid([0.0, 0.0, 0.0025], [0.20, 0.03, 0.005], Material::Wood, 0.020)],
+        "12-inch (30.5 cm) maple ruler, 2.54 cm wide and 6.35 mm thick, lying flat along x",
+        vec![cuboid([0.0, 0.0, size_m[2] / 2.0], size_m, Material::Wood, 0.034)],
     )
 }
 
-/// A Wite-Out correction-fluid bottle standing upright: a flat rectangular body and a round brush cap.
-/// About 20 ml of fluid (density ~1.5) plus the bottle: 35 g in all.
+/// A Wite-Out correction-fluid bottle standing upright: a flat 32 x 22 x 60 mm body and a round brush cap
+/// 24 mm across and 25 mm tall, 85 mm in all. No dimensions were found for the product: sizes assumed.
+/// 35 g (assumed: about 20 ml of fluid and the bottle): body 30 g, cap 5 g.
 pub fn whiteout() -> ObjectSpec {
     spec(
         "Whiteout",
@@ -39,35 +43,82 @@ pub fn whiteout() -> ObjectSpec {
     )
 }
 
-/// A wooden scrub brush lying bristles down: a 12 x 5 x 2.5 cm beech block on a 11.4 x 4.4 x 2 cm bed of
-/// stiff nylon bristles. The block's flat 5 cm sides are what the fingers hold. 30 g of bristles, 80 g of
-/// wood (150 cm^3 at 0.55 g/cm^3, less the bristle holes).
+/// A bamboo paddle hairbrush lying on its flat back, bristles up, along x with the head at -x.
+///
+/// Length 9.75 in (247.7 mm) and width 3.15 in (80.0 mm), all bamboo, paddle design with pointed bristles
+/// (Forever 21, "Bamboo Hair Brush"); how the length splits between head and handle, the thicknesses and
+/// the cushion are assumed (the page gives none). Head: a 115 x 80 mm paddle, a rounded rectangle of
+/// 40 mm corner radius (about 85 % of the rectangle, docs/objects.md), 10 mm bamboo back, a 100 x 66 x
+/// 3 mm rubber cushion and the envelope of its pins, 100 x 66 x 18 mm: 31 mm tall. Handle: 132.7 x 28 x
+/// 15 mm, in line with the back. 80 g: back 27 g, handle 20 g, pins 3 g (bamboo at 350 kg/m^3,
+/// Engineering ToolBox), cushion 30 g (rubber at 1500 kg/m^3, CIBSE Guide A). Longer than the 21 cm scan:
+/// the head's outer 19 mm and the handle's last 19 mm lie outside it. The handle, 28 mm across, is the
+/// part the open gripper straddles.
 pub fn brush() -> ObjectSpec {
+    const HEAD_FROM_X_M: f32 = -0.1239;
+    const HEAD_TO_X_M: f32 = -0.0089;
+    const HANDLE_TO_X_M: f32 = 0.1239;
+    const BACK_M: f32 = 0.010;
+    const CUSHION_M: f32 = 0.003;
+    const PINS_M: f32 = 0.018;
+    let head_x = (HEAD_FROM_X_M + HEAD_TO_X_M) / 2.0;
+    let mut back = Vec::new();
+    for z in [0.0, BACK_M] {
+        back.extend(rounded_rect_points((head_x, 0.0), z, [HEAD_TO_X_M - HEAD_FROM_X_M, 0.080], 0.040, 6));
+    }
+    let handle_len = HANDLE_TO_X_M - HEAD_TO_X_M;
     spec(
         "Brush",
         Material::Wood,
-        "wooden scrub brush lying bristles down, 12 x 5 cm, 4.5 cm tall",
+        "bamboo paddle hairbrush lying on its back, bristles up, 24.8 cm along x: 11.5 x 8 cm head at -x, 2.8 cm wide handle",
         vec![
-            cuboid([0.0, 0.0, 0.010], [0.114, 0.044, 0.020], Material::Plastic, 0.030),
-            cuboid([0.0, 0.0, 0.0325], [0.12, 0.05, 0.025], Material::Wood, 0.080),
+            hull(back, Material::Wood, 0.027),
+            cuboid([head_x, 0.0, BACK_M + CUSHION_M / 2.0], [0.100, 0.066, CUSHION_M], Material::Rubber, 0.030),
+            cuboid([head_x, 0.0, BACK_M + CUSHION_M + PINS_M / 2.0], [0.100, 0.066, PINS_M], Material::Wood, 0.003),
+            cuboid([HEAD_TO_X_M + handle_len / 2.0, 0.0, 0.0075], [handle_len, 0.028, 0.015], Material::Wood, 0.020),
         ],
     )
 }
 
-/// A part-used roll of 48 mm packing tape lying flat: a ring 9.6 cm across with a 7.6 cm (3 inch)
-/// cardboard core, 4.8 cm tall. The 1 cm ring wall is what the fingers pinch, one finger in the hole.
-/// A full 66 m roll weighs ~300 g; this one, half used, 160 g.
+/// A part-used roll of Scotch Heavy Duty Shipping Packaging Tape (model 142-6) lying flat, its hole
+/// vertical.
+///
+/// The 3.0-inch core (76.2 mm inside) is the product's (manuals.plus, instructions for model 142-6); the
+/// tape's 48 mm width, 0.079 mm thickness, 50 m full length and the core's 4 mm wall are assumed (the page
+/// gives none), and half the tape is assumed used: 25 m wound on the core make an outer diameter of
+/// sqrt(84.2^2 + 4 x 25 000 x 0.079 / pi) = 98.0 mm. 124 g: tape 90 g (polypropylene film with its
+/// adhesive, 950 kg/m^3, assumed), cardboard core 34 g (700 kg/m^3, assumed). The ring wall, 10.9 mm,
+/// is pinched with one finger in the hole.
 pub fn packing_tape() -> ObjectSpec {
+    const HOLE_R_M: f32 = 0.0762 / 2.0;
+    const CORE_WALL_M: f32 = 0.004;
+    const OUTER_R_M: f32 = 0.098 / 2.0;
+    const HEIGHT_M: f32 = 0.048;
+    let core_r = HOLE_R_M + CORE_WALL_M;
+    let mut parts = round_wall((0.0, 0.0), 0.0, HEIGHT_M, core_r, core_r, CORE_WALL_M, 16, Material::Cardboard, 0.034);
+    parts.extend(round_wall(
+        (0.0, 0.0),
+        0.0,
+        HEIGHT_M,
+        OUTER_R_M,
+        OUTER_R_M,
+        OUTER_R_M - core_r,
+        16,
+        Material::Plastic,
+        0.090,
+    ));
     spec(
         "Packing Tape",
         Material::Plastic,
-        "part-used roll of packing tape lying flat: ring 9.6 cm across, 7.6 cm hole, 4.8 cm tall",
-        round_wall((0.0, 0.0), 0.0, 0.048, 0.048, 0.048, 0.010, 16, Material::Plastic, 0.160),
+        "part-used roll of packing tape lying flat: ring 9.8 cm across, 7.6 cm (3 inch) hole, 4.8 cm tall",
+        parts,
     )
 }
 
-/// A purple dry-erase marker lying along x: a 1.8 cm barrel 11.5 cm long, a 2 cm cap 4 cm long on the
-/// +x end with a pocket clip that stops it rolling. 16 g in all.
+/// A purple dry-erase marker lying along x: an 18 mm barrel 115 mm long, a 20 mm cap 40 mm long on the
+/// +x end with a pocket clip that stops it rolling. Barrel and cap are moulded polypropylene, as Expo's
+/// are (winenfood.com, "The manufacturing process of an Expo dry erase marker"); no dimensions or mass
+/// were found, so sizes and the 16 g (barrel 11 g, cap 4 g, clip 1 g) are assumed.
 pub fn purple_marker() -> ObjectSpec {
     spec(
         "Purple Marker",
@@ -83,12 +134,13 @@ pub fn purple_marker() -> ObjectSpec {
     )
 }
 
-/// A red plastic sand bucket, square and tall: tapering from 11 x 11 cm at the top to 9 x 9 cm at the
-/// bottom, 14 cm tall, 3 mm walls, hollow and open. The fingers can straddle a wall (one inside) or the
-/// whole bucket's lower part. 140 g of polypropylene.
+/// A red plastic pail, square and tall ("rectangular" and "tall" are the paper's): four 3 mm walls tapering
+/// from a 110 x 110 mm rim to a 90 x 90 mm bottom over 140 mm, open, with a 3 mm bottom. No product was
+/// found: sizes assumed. 171 g from the shape and polypropylene's density (polymerfacts.com): walls 152 g,
+/// bottom 19 g. A wall is pinched with one finger inside.
 pub fn red_bucket() -> ObjectSpec {
-    let mut parts = rect_wall(0.0, 0.14, [0.09, 0.09], [0.11, 0.11], 0.003, Material::Plastic, 0.110);
-    parts.push(cuboid([0.0, 0.0, 0.0015], [0.086, 0.086, 0.003], Material::Plastic, 0.030));
+    let mut parts = rect_wall(0.0, 0.14, [0.09, 0.09], [0.11, 0.11], 0.003, Material::Plastic, 0.152);
+    parts.push(cuboid([0.0, 0.0, 0.0015], [0.086, 0.086, 0.003], Material::Plastic, 0.019));
     spec(
         "Red Bucket",
         Material::Plastic,
@@ -97,15 +149,15 @@ pub fn red_bucket() -> ObjectSpec {
     )
 }
 
-/// A child's sneaker (EU size ~28, 18 cm long) standing on its sole with the toe towards +x: a rubber
-/// sole, a fabric upper 6.5 cm across at the ball, high (7 cm) at the heel and low (3.5 cm) at the toe,
-/// open at the collar over the rear half and closed over the toes. Children's sneakers weigh ~150-220 g:
-/// 60 g sole, 120 g upper.
+/// A toddler's sneaker standing on its sole, toe towards +x: an 18 cm sole, near EU size 25 (US child 9,
+/// insole 17.5 cm, in Sun-San's size guide), 66 mm across at the ball; everything else is assumed: a
+/// 15 mm rubber sole and a fabric upper 65-70 mm tall at the heel and 35 mm at the toe, open at the collar
+/// over the rear half and roofed over the toes. 180 g (assumed): sole 60 g, upper 120 g.
 ///
 /// The upper is a wall of convex slabs around the foot's cavity (one per edge of the sole's outline), 6 mm
-/// thick (fabric, lining and padding: an assumption), with a roof over the toe box from mid-foot forward:
-/// the collar's rim is a wall a finger can reach over, as on the real shoe, where the model before issue
-/// 11 had one solid hull.
+/// thick (fabric, lining and padding: assumed), with a roof over the toe box from mid-foot forward: the
+/// collar's rim is a wall a finger can reach over, as on the real shoe, which one solid hull would not
+/// have.
 pub fn shoe() -> ObjectSpec {
     // The sole's outline: heel at -x, wider ball of the foot towards the toe at +x.
     let outline = [
@@ -166,18 +218,20 @@ pub fn shoe() -> ObjectSpec {
     )
 }
 
-/// A wooden rubber stamp standing on its die: a 5 x 3 x 2 cm beech block (rubber die underneath) with a
-/// turned 2.4 cm handle topped by a 3 cm knob. 55 g.
+/// A wooden-handled rubber stamp standing on its die: a 50 x 30 x 3 mm rubber die, a 50 x 30 x 17 mm beech
+/// mount, a turned handle 24 mm across and 40 mm tall and a 30 mm knob on top, 85 mm tall in all. No
+/// product was found: sizes assumed. 53 g: mount 20 g, handle 15 g, knob 11 g (beech at 800 kg/m^3,
+/// Engineering ToolBox), die 7 g (rubber, CIBSE Guide A).
 pub fn stamp() -> ObjectSpec {
     spec(
         "Stamp",
         Material::Wood,
         "wooden rubber stamp standing on its die: 5 x 3 x 2 cm block, 2.4 cm handle, 3 cm knob, 8.5 cm tall",
         vec![
-            cuboid([0.0, 0.0, 0.0015], [0.05, 0.03, 0.003], Material::Rubber, 0.005),
+            cuboid([0.0, 0.0, 0.0015], [0.05, 0.03, 0.003], Material::Rubber, 0.007),
             cuboid([0.0, 0.0, 0.0115], [0.05, 0.03, 0.017], Material::Wood, 0.020),
             cylinder([0.0, 0.0, 0.040], Axis::Z, 0.012, 0.040, Material::Wood, 0.015),
-            ball([0.0, 0.0, 0.070], 0.015, Material::Wood, 0.015),
+            ball([0.0, 0.0, 0.070], 0.015, Material::Wood, 0.011),
         ],
     )
 }

@@ -2,7 +2,9 @@
 //! vanilla.
 //!
 //! Containers are modelled hollow (a ring of wall slabs around a bottom disc) where the robot could put a
-//! finger inside; closed ones (lidded, upside down) are solid.
+//! finger inside; closed ones (lidded, upside down) are solid. Every size and mass is docs/objects.md's
+//! entry for the object: from a product where one publishes it, otherwise assumed (each doc comment says
+//! which).
 
 use super::build::*;
 use super::{Material, ObjectSpec, Part};
@@ -29,31 +31,60 @@ fn bottom_disc((cx, cy): (f32, f32), radius_m: f32, thickness_m: f32, material: 
     cylinder([cx, cy, thickness_m / 2.0], Axis::Z, radius_m, thickness_m, material, mass_kg)
 }
 
-/// A garlic press lying flat with its handles closed, along x: the chamber and plunger head at -x, the
-/// two handles stacked into one bar towards +x.
+/// An OXO Good Grips Soft-Handled Garlic Press lying on its back with its handles closed, along x: hinge,
+/// chamber and plunger head at -x, the two handles one over the other towards +x, 190 mm in all.
 ///
-/// Cast zinc or stainless presses weigh 250-350 g (Zyliss ~250 g, OXO ~300 g): 300 g, much heavier than
-/// the other objects for its size, with slippery metal (friction 0.25). Overall 18 cm long; the chamber
-/// is 4.4 cm wide, the handle bar 2.4 cm.
+/// OXO's press is "sturdy, die-cast zinc construction and a large capacity garlic chamber" with soft,
+/// non-slip handles over the metal (OXO's description, as quoted in 2008 and in a listing of the press's
+/// features). No dimensions or mass were found: the geometry is assumed from the kind and the mass
+/// derived from it with zinc's 7130 kg/m^3 (Lust, "Engineering Guide CDA3000", Table 7.23):
+/// - hinge: lugs and pin, 12 x 30 x 40 mm at x = -95..-83 (cast, half solid), 51 g;
+/// - chamber: a 40 x 34 x 28 mm box at x = -83..-43 with 2.5 mm walls and its perforated floor on the
+///   table, 87 g; inside it the 30 x 24 x 6 mm plunger, 31 g; over it the upper handle's head, a
+///   40 x 34 x 10 mm plate (half solid), 48 g;
+/// - two handles from x = -43 to +95, closed with a 4 mm gap between them: each an elliptical section
+///   24 mm wide and 14 mm tall (a 2 mm zinc channel under a 2 mm soft cover), 74 g (63 g of zinc, 11 g of
+///   cover at 900 kg/m^3, assumed), the lower 0..14 mm high, the upper 18..32 mm.
+///
+/// 365 g, 217 g of it at the chamber end: the centre of mass lies at x = -31 mm, where the handles meet
+/// the chamber, not on the handles. The handles' surface is the soft cover (rubber-like); the rest is
+/// zinc. The closed handles, 24 mm across, fit the opening with 14.2 mm of play; the chamber, 34 mm, with
+/// 4.2 mm.
 pub fn garlic_press() -> ObjectSpec {
+    const CHAMBER_FROM_X_M: f32 = -0.083;
+    const CHAMBER_TO_X_M: f32 = -0.043;
+    const HANDLE_TO_X_M: f32 = 0.095;
+    let chamber_x = (CHAMBER_FROM_X_M + CHAMBER_TO_X_M) / 2.0;
+    let chamber_len = CHAMBER_TO_X_M - CHAMBER_FROM_X_M;
+    // A handle: the hull of its elliptical end sections (one point of each at the bottom, a flat edge).
+    let handle = |z_centre_m: f32| {
+        let section = |x: f32| yz_ellipse_points(x, (0.0, z_centre_m), (0.012, 0.007), 16);
+        hull([section(CHAMBER_TO_X_M), section(HANDLE_TO_X_M)].concat(), Material::Rubber, 0.074)
+    };
     spec(
         "Garlic Press",
         Material::Metal,
-        "metal garlic press lying flat along x, 18 cm long: 5 x 4.4 x 3.4 cm chamber at -x, 2.4 x 2.2 cm handles",
+        "zinc garlic press lying on its back along x, 19 cm: hinge and 4 x 3.4 cm chamber at -x, closed 2.4 cm handles towards +x",
         vec![
-            cuboid([-0.065, 0.0, 0.017], [0.05, 0.044, 0.034], Material::Metal, 0.130),
-            cuboid([0.025, 0.0, 0.011], [0.13, 0.024, 0.022], Material::Metal, 0.170),
+            cuboid([-0.089, 0.0, 0.020], [0.012, 0.030, 0.040], Material::Metal, 0.051),
+            cuboid([chamber_x, 0.0, 0.014], [chamber_len, 0.034, 0.028], Material::Metal, 0.087),
+            // The plunger inside the chamber, under the head; the chamber's box hides it.
+            cuboid([chamber_x, 0.0, 0.025], [0.030, 0.024, 0.006], Material::Metal, 0.031),
+            cuboid([chamber_x, 0.0, 0.033], [chamber_len, 0.034, 0.010], Material::Metal, 0.048),
+            handle(0.007),
+            handle(0.025),
         ],
     )
 }
 
-/// A round salt shaker: a squat 10 cm plastic body with a domed top, and a flat handle on one side.
+/// A round salt shaker: a squat body 100 mm across and 30 mm tall with a plastic dome on top (a cap of a
+/// 60 mm-radius sphere, 27 mm tall), and a flat 40 x 12 x 40 mm handle at +x. No product was found: sizes
+/// assumed. 135 g (assumed): a 35 g shaker with 100 g of salt in the body.
 ///
-/// The dome is a cap of a 6 cm sphere: wherever fingers that open 9 cm can touch it (radius <= 4.5 cm)
-/// its surface leans more than 39 degrees from vertical, whose tangent (> 0.8) exceeds the plastic-on-pad
-/// friction, so a squeeze there pushes the fingers off (the paper's infeasible dome). Below the dome the
-/// body is 10 cm wide, more than the gripper opens. The handle is a flat 1.2 cm thick loop with parallel
-/// faces: the grasp that works. About 100 g of salt in a 35 g shaker.
+/// The dome is narrower than the 38.2 mm opening only in its top 3 mm: fingers sent 40 mm below its top
+/// land on its flanks, which lean too far from vertical for any pad's friction to hold them (the paper's
+/// infeasible dome). Below the dome the body is 100 mm wide. The handle is a flat 12 mm thick plate with
+/// parallel faces: the grasp that works.
 pub fn round_salt_shaker() -> ObjectSpec {
     let body_x = -0.018;
     let body_r = 0.05;
@@ -70,19 +101,21 @@ pub fn round_salt_shaker() -> ObjectSpec {
     )
 }
 
-/// A clear plastic 1 l pitcher: a transparent, slightly flaring round body, hollow and open at the top,
-/// with an opaque (coloured) handle at +x.
+/// A clear plastic pitcher: a transparent, slightly flaring round body, hollow and open at the top, with an
+/// opaque (coloured) handle at +x.
 ///
-/// Body 9.2 cm across at the bottom, 9.6 cm at the rim, 15 cm tall, 3 mm walls of clear polystyrene
-/// (~150 g); the IR sensor sees through the body and its bottom and only reads the handle, so the prior
-/// knows little about it.
+/// Body 92 mm across at the bottom, 96 mm at the rim, 150 mm tall, 3 mm walls; the handle a vertical
+/// 12 x 20 mm bar joined at two heights. No product was found with dimensions: sizes assumed. 177 g from
+/// the shape and clear polystyrene's density (polymerfacts.com): wall 138 g, bottom 19 g, handle 20 g.
+/// The IR sensor sees through the body and its bottom and only reads the handle, so the prior knows
+/// little about it.
 pub fn clear_pitcher() -> ObjectSpec {
     let c = (-0.012, 0.0);
-    let mut parts: Vec<Part> = round_wall(c, 0.0, 0.15, 0.046, 0.048, 0.003, 16, Material::Plastic, 0.120)
+    let mut parts: Vec<Part> = round_wall(c, 0.0, 0.15, 0.046, 0.048, 0.003, 16, Material::Plastic, 0.138)
         .into_iter()
         .map(transparent)
         .collect();
-    parts.push(transparent(bottom_disc(c, 0.044, 0.003, Material::Plastic, 0.030)));
+    parts.push(transparent(bottom_disc(c, 0.044, 0.003, Material::Plastic, 0.019)));
     // The handle: a vertical bar 2.4 cm outside the rim, joined to the body at the top and the bottom.
     let bar_x = c.0 + 0.066;
     parts.push(cuboid([bar_x, 0.0, 0.08], [0.012, 0.02, 0.10], Material::Plastic, 0.012));
@@ -132,16 +165,19 @@ fn loop_handle(
     ]
 }
 
-/// A red plastic cereal bowl: a 6 cm foot ring flaring to a 14 cm rim, 6 cm deep, 3 mm walls, hollow.
-/// The rim is the grasp (one finger inside): the bowl is wider than the gripper. 90 g of melamine/PP.
+/// A red plastic cereal bowl for one: a wall flaring from a 70 mm foot to a 140 mm rim over 60 mm, 3 mm
+/// thick, and a 3 mm bottom. No product was found with dimensions: sizes assumed (small enough for the
+/// 21 cm scan). 72 g from the shape and polypropylene's density (polymerfacts.com): wall 62 g, bottom
+/// 10 g. The rim is the grasp (one finger inside): the bowl is wider than the gripper.
 pub fn red_bowl() -> ObjectSpec {
-    let mut parts = round_wall((0.0, 0.0), 0.0, 0.06, 0.035, 0.07, 0.003, 16, Material::Plastic, 0.075);
-    parts.push(bottom_disc((0.0, 0.0), 0.034, 0.003, Material::Plastic, 0.015));
+    let mut parts = round_wall((0.0, 0.0), 0.0, 0.06, 0.035, 0.07, 0.003, 16, Material::Plastic, 0.062);
+    parts.push(bottom_disc((0.0, 0.0), 0.034, 0.003, Material::Plastic, 0.010));
     spec("Red Bowl", Material::Plastic, "red plastic bowl, 14 cm rim, 7 cm foot, 6 cm deep, hollow", parts)
 }
 
-/// A 20 cm beech spoon lying flat along x, bowl at -x: a 6 x 4.4 cm oval bowl 1.4 cm thick and a 1.2 cm
-/// handle resting on the table. ~60 cm^3 of beech (0.7 g/cm^3) less the bowl's hollow: 38 g.
+/// A 200 mm beech spoon lying flat along x, bowl at -x: a 60 x 44 mm oval bowl 14 mm tall and a round
+/// 12 mm handle resting on the table. No product was found with dimensions: sizes assumed. 38 g (bowl
+/// 18 g, handle 20 g) from beech's density (Engineering ToolBox), the bowl hollowed.
 pub fn wooden_spoon() -> ObjectSpec {
     let mut bowl = ellipse_points(-0.07, 0.0, 0.0, 0.026, 0.018, 16);
     bowl.extend(ellipse_points(-0.07, 0.0, 0.014, 0.03, 0.022, 16));
@@ -156,37 +192,52 @@ pub fn wooden_spoon() -> ObjectSpec {
     )
 }
 
-/// A blue plastic salt shaker, a 4.4 cm cylinder 8 cm tall with a perforated 4 cm cap 1.5 cm tall:
-/// 35 g of shaker, 45 g of salt.
+/// A blue plastic salt shaker standing upright, half full: a cylinder 42 mm across and 78 mm tall with a
+/// 1.5 mm wall, and a perforated screw cap 30 mm across and 18 mm tall, narrower than the body as on the
+/// common restaurant shaker; 96 mm in all. No product was found: sizes assumed. 74 g: body 15 g, cap 5 g
+/// (polypropylene), salt 54 g (half full at a bulk density of 1.2 g/cm^3, assumed), all of the salt in
+/// the lower half, 1.5 to 39.5 mm high. The cap, 30 mm, is what fits the opening: fingers sent 40 mm
+/// below its top stop on the body's shoulder and close on the cap.
 pub fn blue_salt_shaker() -> ObjectSpec {
+    const BODY_R_M: f32 = 0.021;
+    const BODY_H_M: f32 = 0.078;
+    const WALL_M: f32 = 0.0015;
+    const CAP_H_M: f32 = 0.018;
+    const SALT_TOP_M: f32 = 0.0395;
+    let salt_h = SALT_TOP_M - WALL_M;
     spec(
         "Blue Salt Shaker",
         Material::Plastic,
-        "blue plastic salt shaker standing upright, 4.4 cm across, 9.5 cm tall with its cap",
+        "blue plastic salt shaker standing upright, 4.2 cm across, 9.6 cm tall with its 3 cm cap",
         vec![
-            cylinder([0.0, 0.0, 0.04], Axis::Z, 0.022, 0.08, Material::Plastic, 0.070),
-            cylinder([0.0, 0.0, 0.0875], Axis::Z, 0.020, 0.015, Material::Plastic, 0.010),
+            cylinder([0.0, 0.0, BODY_H_M / 2.0], Axis::Z, BODY_R_M, BODY_H_M, Material::Plastic, 0.015),
+            cylinder([0.0, 0.0, BODY_H_M + CAP_H_M / 2.0], Axis::Z, 0.015, CAP_H_M, Material::Plastic, 0.005),
+            // The salt: inside the body's solid shape, a part of its own so that its mass sits low.
+            cylinder([0.0, 0.0, WALL_M + salt_h / 2.0], Axis::Z, BODY_R_M - WALL_M, salt_h, Material::Plastic, 0.054),
         ],
     )
 }
 
-/// A sports-bottle top (pull-up spout cap) standing on its rim: 4 cm across, 2 cm tall, with a 1.6 cm
-/// spout on top. It is small: the fingers must be placed within a few mm. 8 g.
+/// The 28 mm screw cap of a soft-drink bottle (the ISBT PCO 1881 neck) standing on its open rim: 30 mm
+/// across and 15 mm tall, 2.40 g of HDPE. The mass and material are Bericap's one-piece cap for the
+/// PCO 1881 neck (packaginginsights.com, 2006); the outside diameter and height are assumed from the
+/// neck's 27.4 mm thread and 17 mm finish (penanieto.com; kingfisherbeerusa.com), less its support ring.
+/// The whole cap fits the opening with 8.2 mm of play.
 pub fn bottle_top() -> ObjectSpec {
     spec(
         "Bottle Top",
         Material::Plastic,
-        "sports-bottle top standing on its rim, 4 cm across and 2 cm tall, 1.6 cm spout on top",
-        vec![
-            cylinder([0.0, 0.0, 0.01], Axis::Z, 0.02, 0.02, Material::Plastic, 0.006),
-            cylinder([0.0, 0.0, 0.0275], Axis::Z, 0.008, 0.015, Material::Plastic, 0.002),
-        ],
+        "28 mm soft-drink bottle cap standing on its rim, 3 cm across and 1.5 cm tall",
+        vec![cylinder([0.0, 0.0, 0.0075], Axis::Z, 0.015, 0.015, Material::Plastic, 0.0024)],
     )
 }
 
-/// A toddler's spill-proof gyro bowl: a 12 cm outer shell 7 cm tall, hollow, with two flat handles on the
-/// x sides, and inside it a 9 cm bowl held level on gimbal rings (rigid here; the gimbals turn freely on
-/// the real toy). 140 g of PP.
+/// The Gyro Bowl (Löopa), a toddler's spill-proof snack bowl: an inner bowl mounted in concentric rings
+/// that keep it upright, large handles on the outer ring, BPA-free plastic (safaridad.com, 2010;
+/// 8bitdad.com, 2011; "so big", aol.com, 2011). No dimensions were found: sizes assumed. A 120 mm outer
+/// shell 70 mm tall with 3 mm walls and a bottom, hollow; a 90 mm inner bowl 40 mm deep held level by two
+/// pivot arms along y (rigid here; the rings turn freely on the real toy); two flat 24 x 50 x 6 mm handles
+/// on the x sides at the rim. 140 g (assumed) of polypropylene.
 pub fn gyro_bowl() -> ObjectSpec {
     let mut parts = round_wall((0.0, 0.0), 0.0, 0.07, 0.055, 0.06, 0.003, 16, Material::Plastic, 0.060);
     parts.push(bottom_disc((0.0, 0.0), 0.054, 0.003, Material::Plastic, 0.015));
@@ -207,13 +258,15 @@ pub fn gyro_bowl() -> ObjectSpec {
     )
 }
 
-/// A stainless steel milk jug (350 ml): 7.6 cm across, 9.5 cm tall, 0.8 mm walls (modelled 2 mm), with a
-/// loop handle at +x. Its body fits the gripper; steel is slippery. 190 g.
+/// A 350 ml stainless steel milk jug: 76 mm across, 95 mm tall, 0.8 mm walls (modelled 2 mm) and a bottom,
+/// with a loop handle of 8 mm bar reaching 30 mm out at +x. No product was found with dimensions: sizes
+/// assumed. 190 g, which the real 0.8 mm wall gives at steel's 7800 kg/m^3 (CIBSE Guide A): wall 141 g,
+/// bottom 27 g, handle 23 g. The rim (one finger inside) and the handle's bar fit the opening.
 pub fn metal_pitcher() -> ObjectSpec {
     let c = (-0.012, 0.0);
-    let mut parts = round_wall(c, 0.0, 0.095, 0.038, 0.036, 0.002, 16, Material::Metal, 0.130);
-    parts.push(bottom_disc(c, 0.036, 0.002, Material::Metal, 0.035));
-    parts.extend(loop_handle(c.0, 0.037, 0.02, 0.08, 0.03, 0.008, Material::Metal, 0.025));
+    let mut parts = round_wall(c, 0.0, 0.095, 0.038, 0.036, 0.002, 16, Material::Metal, 0.141);
+    parts.push(bottom_disc(c, 0.036, 0.002, Material::Metal, 0.027));
+    parts.extend(loop_handle(c.0, 0.037, 0.02, 0.08, 0.03, 0.008, Material::Metal, 0.023));
     spec(
         "Metal Pitcher",
         Material::Metal,
@@ -222,19 +275,25 @@ pub fn metal_pitcher() -> ObjectSpec {
     )
 }
 
-/// A ceramic coffee mug: 8.2 cm across, 9.5 cm tall, 5 mm walls, 8 mm bottom, C handle at +x. Its body is
-/// within the gripper's opening but barely; the rim (one finger inside) and the handle are the other
-/// grasps. 330 g of stoneware.
+/// An 11 oz glossy ceramic mug: 3.35 in (85.1 mm) across and 3.85 in (97.8 mm) tall with a C-shaped handle
+/// (trend24.odoo.com, "Black Glossy Mug"); the 4 mm wall, 6 mm bottom and the handle's 12 mm bar reaching
+/// 28 mm out at +x are assumed (the page gives none), as are the handle's joints, 25 and 80 mm high.
+/// 344 g from glazed ceramic at 2500 kg/m^3 (CIBSE Guide A): wall 249 g, bottom 70 g, handle 25 g. The
+/// body is wider than the opening; the rim (one finger inside) and the handle fit.
 pub fn mug() -> ObjectSpec {
+    const BODY_R_M: f32 = 0.0851 / 2.0;
+    const WALL_M: f32 = 0.004;
     let c = (-0.012, 0.0);
-    let mut parts = round_wall(c, 0.0, 0.095, 0.041, 0.041, 0.005, 16, Material::Ceramic, 0.240);
-    parts.push(bottom_disc(c, 0.037, 0.008, Material::Ceramic, 0.055));
-    parts.extend(loop_handle(c.0, 0.041, 0.025, 0.08, 0.028, 0.01, Material::Ceramic, 0.035));
-    spec("Mug", Material::Ceramic, "ceramic mug, 8.2 cm across, 9.5 cm tall, hollow, handle at +x", parts)
+    let mut parts = round_wall(c, 0.0, 0.0978, BODY_R_M, BODY_R_M, WALL_M, 16, Material::Ceramic, 0.249);
+    // The bottom reaches 1 mm into the wall, so the two are one.
+    parts.push(bottom_disc(c, BODY_R_M - WALL_M + 0.001, 0.006, Material::Ceramic, 0.070));
+    parts.extend(loop_handle(c.0, BODY_R_M, 0.025, 0.08, 0.028, 0.012, Material::Ceramic, 0.025));
+    spec("Mug", Material::Ceramic, "11 oz ceramic mug, 8.5 cm across, 9.8 cm tall, hollow, handle at +x", parts)
 }
 
-/// A toddler's sippy cup with its lid on: a 7.4 cm body 10 cm tall, a domed lid with a spout at +x, and
-/// two flat handles on the y sides. Closed, so solid here. 110 g of PP.
+/// A toddler's sippy cup with its lid on: a body 74 mm across and 100 mm tall, a domed lid with a spout at
+/// +x (125 mm at its top), and two flat 12 x 34 x 40 mm handles on the y sides. Closed, so solid here. No
+/// product was found with dimensions: sizes assumed. 110 g (assumed, empty) of polypropylene.
 pub fn sippy_cup() -> ObjectSpec {
     let mut parts = vec![
         cylinder([0.0, 0.0, 0.05], Axis::Z, 0.037, 0.10, Material::Plastic, 0.075),
@@ -258,20 +317,56 @@ pub fn sippy_cup() -> ObjectSpec {
     )
 }
 
-/// A 2 fl oz bottle of vanilla extract: dark amber glass, 4 cm across, 7.5 cm to the shoulder, a neck and
-/// a 2.6 cm plastic cap, 11 cm tall. The very dark glass returns no IR reading; the cap does. 59 ml of
-/// extract plus ~75 g of glass: 135 g.
+/// A 2 fl oz (59 ml) bottle of McCormick pure vanilla extract standing upright: dark glass, a red
+/// polypropylene cap that holds about half a teaspoon (thetakeout.com); pure extract is at least 35 %
+/// ethanol (greenvillageorganics.com, quoting the FDA).
+///
+/// The bottle's size is assumed from its content: 59 ml plus headspace in a 34 mm bore, a body 40 mm across
+/// to 70 mm, a shoulder to 82 mm, a 22 mm neck to 88 mm; the cap's from its half teaspoon (2.5 ml: a 20 mm
+/// bore 8 mm deep), 24 mm across and 18 mm tall; 106 mm in all. 147 g: glass 88 g (3 mm walls at
+/// 2500 kg/m^3, CIBSE Guide A: body 75 g, shoulder 10 g, neck 3 g), extract 56 g (59 ml at 950 kg/m^3,
+/// assumed for 35 % ethanol) filling the body to 69 mm, cap 3 g. The very dark glass and what is inside
+/// it return no IR reading; the cap does. The cap fits the opening with 14.2 mm of play; fingers sent
+/// 40 mm below its top stop on the shoulder.
 pub fn vanilla() -> ObjectSpec {
-    let mut shoulder = ellipse_points(0.0, 0.0, 0.075, 0.02, 0.02, 16);
-    shoulder.extend(ellipse_points(0.0, 0.0, 0.088, 0.011, 0.011, 16));
+    const BODY_R_M: f32 = 0.020;
+    const BODY_H_M: f32 = 0.070;
+    const SHOULDER_TOP_M: f32 = 0.082;
+    const NECK_R_M: f32 = 0.011;
+    const NECK_TOP_M: f32 = 0.088;
+    const CAP_H_M: f32 = 0.018;
+    const GLASS_M: f32 = 0.003;
+    const EXTRACT_TOP_M: f32 = 0.069;
+    let mut shoulder = ellipse_points(0.0, 0.0, BODY_H_M, BODY_R_M, BODY_R_M, 16);
+    shoulder.extend(ellipse_points(0.0, 0.0, SHOULDER_TOP_M, NECK_R_M, NECK_R_M, 16));
+    let neck_h = NECK_TOP_M - SHOULDER_TOP_M;
+    let extract_h = EXTRACT_TOP_M - GLASS_M;
     spec(
         "Vanilla",
         Material::Glass,
-        "vanilla extract bottle standing upright: 4 cm dark amber glass body, 11 cm tall with its cap",
+        "2 fl oz vanilla extract bottle standing upright: 4 cm dark glass body, 2.4 cm red cap, 10.6 cm tall",
         vec![
-            transparent(cylinder([0.0, 0.0, 0.0375], Axis::Z, 0.02, 0.075, Material::Glass, 0.118)),
+            transparent(cylinder([0.0, 0.0, BODY_H_M / 2.0], Axis::Z, BODY_R_M, BODY_H_M, Material::Glass, 0.075)),
             transparent(hull(shoulder, Material::Glass, 0.010)),
-            cylinder([0.0, 0.0, 0.099], Axis::Z, 0.013, 0.022, Material::Plastic, 0.007),
+            transparent(cylinder(
+                [0.0, 0.0, SHOULDER_TOP_M + neck_h / 2.0],
+                Axis::Z,
+                NECK_R_M,
+                neck_h,
+                Material::Glass,
+                0.003,
+            )),
+            // The extract, inside the body's solid shape: a part of its own so that its mass sits where
+            // the liquid is.
+            transparent(cylinder(
+                [0.0, 0.0, GLASS_M + extract_h / 2.0],
+                Axis::Z,
+                BODY_R_M - GLASS_M,
+                extract_h,
+                Material::Glass,
+                0.056,
+            )),
+            cylinder([0.0, 0.0, NECK_TOP_M + CAP_H_M / 2.0], Axis::Z, 0.012, CAP_H_M, Material::Plastic, 0.003),
         ],
     )
 }

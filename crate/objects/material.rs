@@ -2,9 +2,9 @@
 
 use serde::{Deserialize, Serialize};
 
-/// The surface material of a part. It fixes the part's Coulomb friction coefficient against the gripper's
-/// finger pads ([`Material::friction`]); the pads' own coefficient is the gripper's business and rapier
-/// combines the two (by default their average).
+/// The surface material of a part. It fixes the part's Coulomb friction coefficient against hard surfaces
+/// ([`Material::friction`]) and against the rubber pads ([`Material::rubber_pad_friction`]); rapier
+/// combines a pair's two coefficients (by default their average).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 #[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
@@ -29,28 +29,41 @@ pub enum Material {
 }
 
 impl Material {
-    /// Coulomb friction coefficient of the material against a gripper pad.
+    /// Coulomb friction coefficient of the material against a hard, dry counter-surface: the table, the
+    /// finger plates and the palm (the rubber pads use [`Material::rubber_pad_friction`]).
     ///
-    /// Sources and reasoning (dry contact, order of magnitude is what matters): engineering tables give
-    /// wood on wood / on hard plastic 0.25-0.5 and wood on rubber ~0.6, so 0.45; hard plastics on hard
-    /// plastic 0.2-0.4 (PP/ABS ~0.3-0.35), so 0.35; rubber against most solids 0.6-1.0, so 0.8; steel and
-    /// aluminium on plastic 0.2-0.3, so 0.25; glass on plastic ~0.3 (clean glass is slippery against hard
-    /// pads); glazed ceramic ~0.3-0.4, so 0.35; cardboard/paper on plastic ~0.4-0.5, so 0.5; fabric on
-    /// plastic ~0.5-0.6, so 0.55.
+    /// One figure per material, from tabulated clean, dry pairs (docs/objects.md, "Friction of the
+    /// materials"); rapier averages a pair's two coefficients, so each figure is the material's against
+    /// metal or wood, as the tables give them:
+    /// - wood 0.45: the middle of wood-metal 0.2-0.6 and wood-wood 0.25-0.5 (Engineering ToolBox,
+    ///   "Friction and Friction Coefficients"; The Physics Hypertextbook, "Friction"; Lust, "Engineering
+    ///   Guide CDA3000", Table 7.21, wood on steel 0.45-0.75 static);
+    /// - plastic 0.3 (polypropylene, polyethylene, polystyrene, ABS): steel-polythene 0.2 and
+    ///   steel-polystyrene 0.3-0.35 (Engineering ToolBox), steel on plastic 0.20-0.45 (Lust);
+    /// - metal 0.5 (stainless steel, cast zinc, aluminium): dry metal pairs 0.47-0.80 (Engineering
+    ///   ToolBox's steel-steel, aluminium-steel; Hypertextbook's steel-steel 0.58), wood-metal 0.2-0.6;
+    /// - glass 0.5: glass-metal 0.5-0.7 clean and dry (Engineering ToolBox; Schneider Company,
+    ///   "Coefficient of Friction Reference Chart");
+    /// - glazed ceramic 0.5: no pair found; a glaze is a glass, so glass-metal's figure (assumed);
+    /// - rubber 0.8 (soft PVC, TPE, rubber): rubber-concrete 1.0 static, 0.6-0.85 sliding (Engineering
+    ///   ToolBox);
+    /// - cardboard 0.5: no pair found (assumed);
+    /// - fabric 0.5: no fabric pair found; leather-metal 0.4 (Schneider) and 0.56 (Hypertextbook) as the
+    ///   nearest (assumed).
     #[expect(
         clippy::match_same_arms,
-        reason = "each material's figure comes from its own source; plastic's and ceramic's agree"
+        reason = "each material's figure comes from its own source; several of them agree"
     )]
     pub fn friction(self) -> f32 {
         match self {
             Material::Wood => 0.45,
-            Material::Plastic => 0.35,
+            Material::Plastic => 0.3,
             Material::Rubber => 0.8,
-            Material::Metal => 0.25,
-            Material::Glass => 0.3,
-            Material::Ceramic => 0.35,
+            Material::Metal => 0.5,
+            Material::Glass => 0.5,
+            Material::Ceramic => 0.5,
             Material::Cardboard => 0.5,
-            Material::Fabric => 0.55,
+            Material::Fabric => 0.5,
         }
     }
 
