@@ -17,6 +17,7 @@ mod perception_model;
 mod perception_support;
 mod physics_determinism;
 mod physics_gripper;
+mod physics_scatter;
 mod physics_trial;
 mod session_learning;
 mod study_golden;

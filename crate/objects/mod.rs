@@ -20,6 +20,7 @@ mod shapes;
 mod spec;
 mod summary;
 mod toys;
+pub mod visibility;
 
 pub use catalog::{by_id, catalog, ids, summaries};
 pub use error::ObjectError;
@@ -28,3 +29,4 @@ pub use part::{Part, PartShape};
 pub use shapes::ObjectShapes;
 pub use spec::ObjectSpec;
 pub use summary::ObjectSummary;
+pub use visibility::visible_share;

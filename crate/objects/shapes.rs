@@ -7,7 +7,9 @@
 //! the same however often it is computed, so sharing it leaves every trial's record unchanged
 //! (docs/benchmarks.md).
 
-use super::{ObjectError, ObjectSpec, Part};
+use std::sync::OnceLock;
+
+use super::{visibility, ObjectError, ObjectSpec, Part};
 use rapier3d::prelude::*;
 
 /// A valid [`ObjectSpec`] with the rapier shape of each of its parts, in part order.
@@ -15,6 +17,9 @@ use rapier3d::prelude::*;
 pub struct ObjectShapes<'a> {
     object: &'a ObjectSpec,
     shapes: Vec<SharedShape>,
+    /// [`visibility::visible_share`], cast once when first asked for (thousands of rays for an object
+    /// with a transparent part): the picks sharing these shapes share it.
+    visible_share: OnceLock<f32>,
 }
 
 impl<'a> ObjectShapes<'a> {
@@ -26,12 +31,23 @@ impl<'a> ObjectShapes<'a> {
 
     /// The shapes of an object the caller has validated (a degenerate hull panics).
     pub fn of_valid(object: &'a ObjectSpec) -> Self {
-        Self { object, shapes: object.parts.iter().map(Part::shared_shape).collect() }
+        Self { object, shapes: object.parts.iter().map(Part::shared_shape).collect(), visible_share: OnceLock::new() }
     }
 
     /// The object these are the shapes of.
     pub fn object(&self) -> &'a ObjectSpec {
         self.object
+    }
+
+    /// The parts with their shapes, in part order.
+    pub(super) fn parts(&self) -> impl Iterator<Item = (&'a Part, &SharedShape)> + '_ {
+        self.object.parts.iter().zip(&self.shapes)
+    }
+
+    /// The share of the object's plan footprint the IR sensor sees at its true surface
+    /// ([`visibility::visible_share`]), computed once for these shapes.
+    pub fn visible_share(&self) -> f32 {
+        *self.visible_share.get_or_init(|| visibility::visible_share(self))
     }
 
     /// Collider builders of the parts, in part order (see [`super::Part::collider`]), sharing the shapes.

@@ -10,6 +10,89 @@ use crate::objects::{ObjectShapes, ObjectSpec};
 /// Height above the table the object is released from when a scene is built, metres.
 pub const RELEASE_HEIGHT_M: f32 = 0.0005;
 
+/// Where the object is put down when a scene is built: on its mark, the reference pose offset in the
+/// table's plane, released a little above the table.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ObjectPlacement {
+    /// Offset of the object's frame along x, metres.
+    pub x_m: f32,
+    /// Offset along y, metres.
+    pub y_m: f32,
+    /// Turn about the vertical, radians.
+    pub yaw_rad: f32,
+    /// Height of the object's lowest point above the table at release, metres (in its reference pose
+    /// the lowest point is at the frame's z = 0).
+    pub release_height_m: f32,
+}
+
+impl Default for ObjectPlacement {
+    /// The reference pose, [`RELEASE_HEIGHT_M`] above the table.
+    fn default() -> Self {
+        Self { x_m: 0.0, y_m: 0.0, yaw_rad: 0.0, release_height_m: RELEASE_HEIGHT_M }
+    }
+}
+
+impl ObjectPlacement {
+    /// The pose of the object's frame at release.
+    pub fn pose(&self) -> Pose {
+        Pose::from_parts(
+            Vector::new(self.x_m, self.y_m, self.release_height_m),
+            Rotation::from_rotation_z(self.yaw_rad),
+        )
+    }
+}
+
+/// The table and the object put down on it, before the gripper is inserted: a world the object can settle
+/// in ([`ObjectOnTable::step`]) before [`Scene::with_gripper`] brings the gripper over it.
+pub struct ObjectOnTable {
+    /// The rapier world of the table and the object.
+    pub world: PhysicsWorld,
+    /// The table top's collider.
+    pub table: ColliderHandle,
+    /// The object's body.
+    pub object: RigidBodyHandle,
+    /// The object's colliders, one per part, in part order.
+    pub object_colliders: Vec<ColliderHandle>,
+    /// The settings the world was built with; the scene's pad contacts take their friction from them.
+    pub settings: SceneSettings,
+}
+
+impl ObjectOnTable {
+    /// The table with the object of `shapes` at `placement`, at rest (not yet stepped).
+    pub fn new(shapes: &ObjectShapes<'_>, settings: &SceneSettings, placement: ObjectPlacement) -> Self {
+        let mut world = world::physics_world(settings);
+        let table = table::insert_table(&mut world);
+        // No CCD on the object: its speed stays below a few m/s (a 5 mm slab moves 2 mm per step at 240 Hz
+        // and 0.5 m/s), and the speculative contact margin already covers that.
+        // Released above the table (by default 0.5 mm, as placed by hand): started exactly touching, the
+        // flat bottoms of round parts (cylinders) meet the table at zero distance, where the contact normal
+        // is not defined, and a resting bowl was kicked over in its first steps (measured, also with the
+        // earlier hard-finger gripper).
+        let body = RigidBodyBuilder::dynamic().pose(placement.pose()).build();
+        let object = world.bodies.insert(body);
+        // Each collider's user data is its part's index: the pad contacts look the part's surface up by it.
+        let object_colliders = shapes
+            .colliders()
+            .enumerate()
+            .map(|(i, collider)| {
+                world.colliders.insert_with_parent(collider.user_data(i as u128), object, &mut world.bodies)
+            })
+            .collect();
+        Self { world, table, object, object_colliders, settings: *settings }
+    }
+
+    /// Advances the world by one timestep (no gripper, no contact hooks: nothing touches the object but the
+    /// table).
+    pub fn step(&mut self) {
+        self.world.step();
+    }
+
+    /// The object body.
+    pub fn body(&self) -> &RigidBody {
+        &self.world.bodies[self.object]
+    }
+}
+
 /// The simulated world of one trial.
 pub struct Scene {
     /// The rapier world of bodies, colliders and joints.
@@ -44,24 +127,19 @@ impl Scene {
         gripper: &GripperSpec,
         palm: PalmPose,
     ) -> Self {
+        Self::with_gripper(ObjectOnTable::new(shapes, settings, ObjectPlacement::default()), shapes, gripper, palm)
+    }
+
+    /// The scene of `placed` (the world of [`ObjectOnTable::new`] of `shapes`, stepped or not) with the
+    /// gripper inserted open at `palm`.
+    pub fn with_gripper(
+        placed: ObjectOnTable,
+        shapes: &ObjectShapes<'_>,
+        gripper: &GripperSpec,
+        palm: PalmPose,
+    ) -> Self {
         let object = shapes.object();
-        let mut world = world::physics_world(settings);
-        let table = table::insert_table(&mut world);
-        // No CCD on the object: its speed stays below a few m/s (a 5 mm slab moves 2 mm per step at 240 Hz
-        // and 0.5 m/s), and the speculative contact margin already covers that.
-        // Released 0.5 mm above the table, as placed by hand: started exactly touching, the flat bottoms
-        // of round parts (cylinders) meet the table at zero distance, where the contact normal is not
-        // defined, and a resting bowl was kicked over in its first steps (measured, also with the earlier hard-finger gripper).
-        let body = RigidBodyBuilder::dynamic().translation(Vector::new(0.0, 0.0, RELEASE_HEIGHT_M)).build();
-        let object_handle = world.bodies.insert(body);
-        // Each collider's user data is its part's index: the pad contacts look the part's surface up by it.
-        let object_colliders = shapes
-            .colliders()
-            .enumerate()
-            .map(|(i, collider)| {
-                world.colliders.insert_with_parent(collider.user_data(i as u128), object_handle, &mut world.bodies)
-            })
-            .collect();
+        let ObjectOnTable { mut world, table, object: object_handle, object_colliders, settings: _ } = placed;
         let gripper = Gripper::insert(&mut world, gripper, palm, ActiveHooks::MODIFY_SOLVER_CONTACTS);
         let contacts = PadContacts {
             pads: match gripper.spec.pad {

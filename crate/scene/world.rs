@@ -34,6 +34,11 @@ pub struct SceneSettings {
     /// of them: 5 mm cuts a trial's cost by about a fifth (docs/benchmarks.md). It changes the records;
     /// Table 1 over five seeds stays within the intervals of 2 cm (docs/physics.md).
     pub prediction_distance_m: f32,
+    /// Friction coefficient of the rubber pads against the object's parts in this scene: the trial draws
+    /// it per pick (`trial::TrialSettings::pad_friction_range`); by default the catalog's fixed
+    /// [`crate::objects::Material::rubber_pad_friction`]. The pads' contact hook reads it
+    /// ([`crate::scene::PadContacts`]).
+    pub pad_friction: f32,
 }
 
 impl Default for SceneSettings {
@@ -44,6 +49,7 @@ impl Default for SceneSettings {
             contact_frequency_hz: 300.0,
             contact_damping_ratio: 1.0,
             prediction_distance_m: 0.005,
+            pad_friction: crate::objects::Material::default().rubber_pad_friction(),
         }
     }
 }

@@ -10,7 +10,7 @@ use super::trajectory::Move;
 use super::{BodyPose, FailureReason, PoseFrame, SettingError, Stage, TrialError, TrialRecord, TrialSettings};
 use crate::grasp::GraspCell;
 use crate::objects::{ObjectShapes, ObjectSpec};
-use crate::scene::{FingerCommand, PalmPose, Scene};
+use crate::scene::{FingerCommand, ObjectOnTable, ObjectPlacement, PalmPose, Scene, SceneSettings, RELEASE_HEIGHT_M};
 
 /// The object counts as lifted when its lowest point is this high above the table, metres.
 pub const LIFTED_CLEARANCE_M: f32 = 0.01;
@@ -65,6 +65,20 @@ const OPEN_S: f32 = 0.25;
 const SETTLE_S: f32 = 0.05;
 const HOLD_AFTER_SHAKE_S: f32 = 0.15;
 const RETREAT_CLEARANCE_M: f32 = 0.05;
+
+/// Height of the object's lowest point above the table when the hand lets go of it on its mark, metres
+/// (with a settle: [`TrialSettings::settle_s`] above 0). ASSUMED: a hand setting an object down lets go a
+/// few millimetres up; 2 mm lands in 20 ms.
+pub const HAND_RELEASE_HEIGHT_M: f32 = 0.002;
+/// The object is at rest when its speed stays below this, m/s, and its angular speed below
+/// [`REST_ANGULAR_SPEED_RAD_S`], for [`REST_STEPS`] steps in a row (ASSUMED: 5 mm/s moves it under 0.1 mm
+/// in the 20 ms the servo takes to see it).
+const REST_SPEED_M_S: f32 = 0.005;
+/// Angular speed below which the object is at rest, rad/s (ASSUMED as [`REST_SPEED_M_S`]).
+const REST_ANGULAR_SPEED_RAD_S: f32 = 0.05;
+/// Steps in a row the object must be still for (5 steps, 21 ms at 1/240 s): a rocking object is still for
+/// an instant at each turn.
+const REST_STEPS: usize = 5;
 
 /// Runs one pick of `object` at `grasp`. `model_height_m` is the perceived 1 cm model's height at the
 /// grasp's cell ([`crate::depth::HeightModel::height_m`] of the robot's scan), which sets the grasp height;
@@ -137,6 +151,11 @@ struct Pick<'a> {
     scene: Scene,
     /// The palm pose commanded last.
     palm: PalmPose,
+    /// The servoed pose in the object's frame (the grasp's pose plus the servo error): the record's
+    /// executed pose.
+    executed: PalmPose,
+    /// The object's mark: where the hand put it down (its placement, on the table top).
+    mark: Pose,
     frames: Option<Vec<PoseFrame>>,
     sample_every: usize,
     /// Time simulated, in guarded steps (a step of the trial's timestep is `guard_split` of them).
@@ -162,23 +181,45 @@ impl<'a> Pick<'a> {
         after_step: Option<&'a mut dyn FnMut(Stage, f32)>,
     ) -> Self {
         let mut rng = Pcg64Mcg::seed_from_u64(seed);
-        let mut noise = |half_range: f32| rng.random_range(-1.0f32..=1.0) * half_range;
+        let mut unit = || rng.random_range(-1.0f32..=1.0);
+        // The servo error is drawn first, as before the scatter was modelled; its size follows from how
+        // much of the object the scan sees (the share is cast only if it matters).
+        let visible_share = if settings.poor_view_servo_gain > 0.0 { object.visible_share() } else { 1.0 };
+        let (half_m, half_rad) = settings.servo_half_ranges(visible_share);
+        let (dx, dy, da) = (unit() * half_m, unit() * half_m, unit() * half_rad);
+        // Then, in this order: where the object is put down, and the pads' friction.
+        let placement = ObjectPlacement {
+            x_m: unit() * settings.placement_noise_m,
+            y_m: unit() * settings.placement_noise_m,
+            yaw_rad: unit() * settings.placement_noise_rad,
+            release_height_m: if settings.settle_s > 0.0 { HAND_RELEASE_HEIGHT_M } else { RELEASE_HEIGHT_M },
+        };
+        let pad_friction = settings.pad_friction((unit() + 1.0) / 2.0);
+        let scene_settings = SceneSettings { pad_friction, ..settings.scene() };
+        let mut placed = ObjectOnTable::new(object, &scene_settings, placement);
+        let rest = settle(&mut placed, settings.settle_s);
+        // The servo finds the object where it came to rest, in the table's plane, and aims at the grasp in
+        // the object's frame, with its error.
         let target = grasp.gripper_pose();
-        let (dx, dy, da) =
-            (noise(settings.servo_noise_m), noise(settings.servo_noise_m), noise(settings.servo_noise_rad));
-        let palm = PalmPose {
+        let executed = PalmPose {
             x_m: target.x_m + dx,
             y_m: target.y_m + dy,
             z_m: object.reference_top_m() + HOVER_CLEARANCE_M,
             closing_rad: target.closing_rad + da,
         };
-        let scene = Scene::with_shapes(object, &settings.scene(), &settings.gripper(), palm);
+        let palm = rest.carry(executed);
+        let scene = Scene::with_gripper(placed, object, &settings.gripper(), palm);
         let sample_every = ((1.0 / (settings.pose_sample_hz * settings.timestep_s)).round() as usize).max(1);
         let mut pick = Self {
             settings,
             model_height_m,
             scene,
             palm,
+            executed,
+            mark: Pose::from_parts(
+                Vector::new(placement.x_m, placement.y_m, 0.0),
+                Rotation::from_rotation_z(placement.yaw_rad),
+            ),
             frames: record.then(Vec::new),
             sample_every,
             steps: 0,
@@ -268,17 +309,18 @@ impl<'a> Pick<'a> {
         if outcome.1.is_some() {
             self.hold(0.3);
         }
+        // How far the object ended from its mark (the reference pose without the placement's scatter).
         let pose = self.scene.object_pose();
-        let displacement_m = pose.translation.length();
-        let rotation_rad = pose.rotation.angle_between(Rotation::IDENTITY);
+        let displacement_m = (pose.translation - self.mark.translation).length();
+        let rotation_rad = pose.rotation.angle_between(self.mark.rotation);
         self.sample();
         TrialRecord {
             success: outcome.1.is_none(),
             stage: outcome.0,
             reason: outcome.1,
-            executed_x_m: hover.x_m,
-            executed_y_m: hover.y_m,
-            executed_closing_rad: hover.closing_rad,
+            executed_x_m: self.executed.x_m,
+            executed_y_m: self.executed.y_m,
+            executed_closing_rad: self.executed.closing_rad,
             grip_gap_m,
             displacement_m,
             rotation_rad,
@@ -379,4 +421,45 @@ impl<'a> Pick<'a> {
             object: pose_of(self.scene.object),
         });
     }
+}
+
+/// The object's pose in the table's plane: what the servo localises.
+#[derive(Clone, Copy, Debug)]
+struct PlanarPose {
+    x_m: f32,
+    y_m: f32,
+    yaw_rad: f32,
+}
+
+impl PlanarPose {
+    /// `local`, a palm pose in the object's frame, in the world's.
+    fn carry(&self, local: PalmPose) -> PalmPose {
+        let (sin, cos) = (libm::sinf(self.yaw_rad), libm::cosf(self.yaw_rad));
+        PalmPose {
+            x_m: self.x_m + cos * local.x_m - sin * local.y_m,
+            y_m: self.y_m + sin * local.x_m + cos * local.y_m,
+            z_m: local.z_m,
+            closing_rad: local.closing_rad + self.yaw_rad,
+        }
+    }
+}
+
+/// Lets the object just put down come to rest on the table, before the gripper comes over it: steps the
+/// world until the object has been still for [`REST_STEPS`] steps, for at most `settle_s` seconds (none
+/// at 0). Returns where it rests in the table's plane: its frame's x, y and the heading of its x axis.
+fn settle(placed: &mut ObjectOnTable, settle_s: f32) -> PlanarPose {
+    let dt = placed.world.integration_parameters.dt;
+    let mut still = 0;
+    for _ in 0..(settle_s / dt).round() as usize {
+        placed.step();
+        let body = placed.body();
+        let at_rest = body.linvel().length() < REST_SPEED_M_S && body.angvel().length() < REST_ANGULAR_SPEED_RAD_S;
+        still = if at_rest { still + 1 } else { 0 };
+        if still >= REST_STEPS {
+            break;
+        }
+    }
+    let pose = placed.body().position();
+    let heading = pose.rotation * Vector::X;
+    PlanarPose { x_m: pose.translation.x, y_m: pose.translation.y, yaw_rad: libm::atan2f(heading.y, heading.x) }
 }

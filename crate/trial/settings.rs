@@ -59,7 +59,45 @@ pub struct TrialSettings {
     /// Gap below which colliders get speculative contacts, metres ([`SceneSettings::prediction_distance_m`]:
     /// a smaller one is faster and changes the records).
     pub prediction_distance_m: f32,
+    /// How much the servo error grows where the scan sees the object poorly: the half-ranges are
+    /// `servo_noise_* x (1 + gain x (1 - v))`, `v` the object's visible share
+    /// ([`crate::objects::visible_share`]). [`POOR_VIEW_SERVO_GAIN`]; 0 turns it off.
+    pub poor_view_servo_gain: f32,
+    /// Half-range of the uniform offset in x and y of where the object is put down before a pick, metres
+    /// ([`PLACEMENT_NOISE_M`]; 0 puts it on its reference pose).
+    pub placement_noise_m: f32,
+    /// Half-range of the uniform yaw offset of where the object is put down, radians
+    /// ([`PLACEMENT_NOISE_RAD`]).
+    pub placement_noise_rad: f32,
+    /// Longest time the object is let settle on the table before the servo, seconds ([`SETTLE_S`]); the
+    /// settle ends early once the object is at rest. 0: no settle, the object starts 0.5 mm above its
+    /// mark as it did before the scatter was modelled.
+    pub settle_s: f32,
+    /// Range `[lo, hi]` of the rubber pads' friction coefficient, drawn uniformly per pick
+    /// ([`PAD_FRICTION_RANGE`]; `[0.7, 0.7]` fixes it at [`crate::objects::Material::rubber_pad_friction`]).
+    pub pad_friction_range: [f32; 2],
 }
+
+/// The servo's error at an object the scan does not see at all, as a multiple of its base error minus one:
+/// the half-ranges are 1 + 2 = 3 times the base ones at visible share 0. ASSUMED: the paper says only that
+/// orientation servoing on the big syringe (poor contrast, transparent tip) was "imprecise", with similar
+/// problems on the clear pitcher and the icosahedron (Section 4.2); 3x the base +-3 mm (+-9 mm) is about a
+/// quarter of the 38 mm opening, an error that still leaves some grasps working, as the paper's robot did.
+pub const POOR_VIEW_SERVO_GAIN: f32 = 2.0;
+/// Half-range of where the object comes to rest in x and y when put back on its mark, metres. ASSUMED: the
+/// authors returned objects to the reference pose by hand (Section 4.2, "we monitored the object and
+/// returned it to the reference pose"); a hand putting an object back on a mark is good to about 5 mm.
+pub const PLACEMENT_NOISE_M: f32 = 0.005;
+/// Half-range of the yaw of an object put back on its mark, radians (5 degrees; ASSUMED as
+/// [`PLACEMENT_NOISE_M`]).
+pub const PLACEMENT_NOISE_RAD: f32 = 5.0 * std::f32::consts::PI / 180.0;
+/// Longest settle of an object put down before a pick, seconds. ASSUMED: a drop of 2 mm lands in 20 ms and a
+/// rocking object comes to rest within a few tenths of a second; the settle stops once the object is at rest.
+pub const SETTLE_S: f32 = 0.3;
+/// Range of the rubber pads' friction coefficient: the Engineering ToolBox's rubber on dry concrete,
+/// 0.6-0.85 (the range whose middle is [`crate::objects::Material::rubber_pad_friction`]), drawn per pick:
+/// dust, wear and the skin oil of handling move a pad's friction within such a range from pick to pick.
+pub const PAD_FRICTION_RANGE: [f32; 2] = [0.6, 0.85];
 
 impl Default for TrialSettings {
     fn default() -> Self {
@@ -77,6 +115,11 @@ impl Default for TrialSettings {
             shake_half_stroke_s: BAXTER_SHAKE_HALF_STROKE_S,
             pose_sample_hz: 30.0,
             prediction_distance_m: scene.prediction_distance_m,
+            poor_view_servo_gain: POOR_VIEW_SERVO_GAIN,
+            placement_noise_m: PLACEMENT_NOISE_M,
+            placement_noise_rad: PLACEMENT_NOISE_RAD,
+            settle_s: SETTLE_S,
+            pad_friction_range: PAD_FRICTION_RANGE,
         }
     }
 }
@@ -148,8 +191,70 @@ impl TrialSettings {
         // `contains` and comparisons are false for NaN, so NaN fails every check.
         match checks.into_iter().find(|(_, _, ok, _)| !ok) {
             Some((name, value, _, expected)) => Err(SettingError { name, value, expected }),
+            None => self.validate_scatter(),
+        }
+    }
+
+    /// Checks the scatter's fields (see [`TrialSettings::without_scatter`]); NaN fails every check.
+    fn validate_scatter(&self) -> Result<(), SettingError> {
+        let [lo, hi] = self.pad_friction_range;
+        let checks: [(&'static str, f32, bool, &'static str); 6] = [
+            (
+                "poor_view_servo_gain",
+                self.poor_view_servo_gain,
+                (0.0..=10.0).contains(&self.poor_view_servo_gain),
+                "0 to 10",
+            ),
+            (
+                "placement_noise_m",
+                self.placement_noise_m,
+                (0.0..=0.02).contains(&self.placement_noise_m),
+                "0 to 0.02 m",
+            ),
+            (
+                "placement_noise_rad",
+                self.placement_noise_rad,
+                (0.0..=0.5).contains(&self.placement_noise_rad),
+                "0 to 0.5 rad",
+            ),
+            ("settle_s", self.settle_s, (0.0..=2.0).contains(&self.settle_s), "0 to 2 s"),
+            ("pad_friction_range[0]", lo, lo > 0.0 && lo <= 2.0, "above 0 and at most 2"),
+            ("pad_friction_range[1]", hi, hi >= lo && hi <= 2.0, "at least pad_friction_range[0] and at most 2"),
+        ];
+        match checks.into_iter().find(|(_, _, ok, _)| !ok) {
+            Some((name, value, _, expected)) => Err(SettingError { name, value: value as f64, expected }),
             None => Ok(()),
         }
+    }
+
+    /// These settings with the real robot's scatter off: the servo error the same for every object, the
+    /// object on its reference pose with no settle, the pads' friction fixed at the middle of its range.
+    /// The rest (the base servo error among it) is unchanged.
+    pub fn without_scatter(self) -> Self {
+        // The catalog's pad friction is the same for every material.
+        let fixed = crate::objects::Material::default().rubber_pad_friction();
+        Self {
+            poor_view_servo_gain: 0.0,
+            placement_noise_m: 0.0,
+            placement_noise_rad: 0.0,
+            settle_s: 0.0,
+            pad_friction_range: [fixed, fixed],
+            ..self
+        }
+    }
+
+    /// Half-ranges of the servo error (x and y in metres, the closing angle in radians) at an object of
+    /// visible share `visible_share` (0 to 1): the base ones times `1 + poor_view_servo_gain x (1 - v)`.
+    pub fn servo_half_ranges(&self, visible_share: f32) -> (f32, f32) {
+        let scale = 1.0 + self.poor_view_servo_gain * (1.0 - visible_share.clamp(0.0, 1.0));
+        (self.servo_noise_m * scale, self.servo_noise_rad * scale)
+    }
+
+    /// The pads' friction coefficient for a uniform draw `u` in [0, 1] over
+    /// [`TrialSettings::pad_friction_range`].
+    pub fn pad_friction(&self, u: f32) -> f32 {
+        let [lo, hi] = self.pad_friction_range;
+        lo + (hi - lo) * u
     }
 
     /// The gripper these settings put on the arm.

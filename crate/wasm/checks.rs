@@ -29,9 +29,18 @@ pub(crate) struct Refused {
 }
 
 impl Refused {
-    /// The field `name` (dotted for a nested one: `grid.cells`).
+    /// The field `name` (dotted for a nested one: `grid.cells`; with an index for an element of an array
+    /// field: `pad_friction_range[1]`).
     fn field(name: &'static str, value: f64, rule: impl Into<String>) -> Refused {
-        Refused { path: name.split('.').map(Key::Field).collect(), value, rule: rule.into() }
+        let mut path = Vec::new();
+        for segment in name.split('.') {
+            let indexed = segment.strip_suffix(']').and_then(|s| s.split_once('['));
+            match indexed.and_then(|(field, i)| Some((field, i.parse().ok()?))) {
+                Some((field, i)) => path.extend([Key::Field(field), Key::Index(i)]),
+                None => path.push(Key::Field(segment)),
+            }
+        }
+        Refused { path, value, rule: rule.into() }
     }
 
     /// The same field seen from the struct that holds this one in its field `name`.
