@@ -102,7 +102,7 @@ test("errors in config objects name the field, the value and what is allowed", (
   throwsExactly(() => api.evaluateObject({ object: "mug", params: { k: "0.8" } }), 'config.params.k must be a number, got "0.8"');
   throwsExactly(() => api.evaluateObject({ object: "mug", params: { kk: 0.8 } }), 'config.params has no field "kk"; its fields are k, accept, reject, epsilon, max_tries');
   throwsExactly(() => api.evaluateObject({ object: "mug", algorithm: "greedy" }), 'config.algorithm must be one of "pcb", "ocb", "ocb-tight", "thompson", "uniform", "hdoc", "neighbour-pcb", got "greedy"');
-  throwsExactly(() => new api.LearningSession({ trial: { grip_force: 1 } }), 'config.trial has no field "grip_force"; its fields are servo_noise_m, servo_noise_rad, pad, grip_force_n, timestep_s, solver_iterations, grasp_below_model_m, lift_m, shake_stroke_m, shake_half_stroke_s, pose_sample_hz, prediction_distance_m');
+  throwsExactly(() => new api.LearningSession({ trial: { grip_force: 1 } }), 'config.trial has no field "grip_force"; its fields are servo_noise_m, servo_noise_rad, pad, grip_force_n, timestep_s, solver_iterations, grasp_below_model_m, lift_m, shake_stroke_m, shake_half_stroke_s, pose_sample_hz, prediction_distance_m, poor_view_servo_gain, placement_noise_m, placement_noise_rad, settle_s, pad_friction_range');
   throwsExactly(() => new api.LearningSession({ trial: { solver_iterations: 0.5 } }), "config.trial.solver_iterations must be a whole number from 0 to 4294967295, got 0.5");
   throwsExactly(() => api.policyTable({ max_count: [] }), "request.max_count must be a number, got an empty array");
   throwsExactly(() => api.replay({ prior: [0.5] }), "request.outcomes must be given (it has no default), got undefined");
@@ -125,6 +125,8 @@ test("the core's range checks answer at the JS field, with the value as the call
   throwsExactly(() => new api.LearningSession({ trial: { grip_force_n: -1 } }), "config.trial.grip_force_n must be above 0 and at most 200 N, got -1");
   // An f32 setting: the message shows 0.3 as given, not the f32's 0.30000001192092896.
   throwsExactly(() => new api.LearningSession({ trial: { servo_noise_m: 0.3 } }), "config.trial.servo_noise_m must be 0 to 0.02 m, got 0.3");
+  // An element of an array setting is named by its index.
+  throwsExactly(() => new api.LearningSession({ trial: { pad_friction_range: [0.8, 0.7] } }), "config.trial.pad_friction_range[1] must be at least pad_friction_range[0] and at most 2, got 0.7");
   throwsExactly(() => new api.LearningSession({ perception: { scan: { rate_hz: 0 } } }), "config.perception.scan.rate_hz must be finite and > 0, got 0");
   throwsExactly(() => api.evaluateObject({ perception: { parzen: { grid: { cells: 4 } } } }), "config.perception.parzen.grid.cells must be odd, from 1 to 4001, got 4");
   // A field left out that clashes with one given: the message shows its default.
