@@ -56,7 +56,8 @@ pub fn patch_lever_m(p_m: f32, q_m: f32) -> f32 {
 /// How one object collider meets a rubber pad. Indexed by the collider's `user_data`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PartSurface {
-    /// The part's material: its friction against the rubber ([`Material::rubber_pad_friction`]).
+    /// The part's material. The pads' friction is the same against every material (the scene's drawn
+    /// `pad_friction`; [`Material::rubber_pad_friction`] says why).
     pub material: Material,
     /// Give of a compliant part under the squeeze, metres per newton (see
     /// [`crate::objects::Part::compliance_m_per_n`]); zero for a rigid part.
@@ -79,6 +80,9 @@ pub struct PadContacts {
     pub squeezing: bool,
     /// How the pads' patches resist twist.
     pub torsion: PadTorsion,
+    /// The rubber pads' friction coefficient against every material in this scene
+    /// ([`SceneSettings::pad_friction`](super::SceneSettings::pad_friction), drawn per pick).
+    pub pad_friction: f32,
 }
 
 impl PadContacts {
@@ -102,8 +106,8 @@ impl PhysicsHooks for PadContacts {
         let pad_rotation = ctx.colliders[self.pads[pad]].position().rotation;
         let inward = pad_rotation * Vector::new(if pad == 0 { 1.0 } else { -1.0 }, 0.0, 0.0);
         let Some(rigid) = ctx.rigid_mut() else { return };
-        if let Some(p) = part {
-            *rigid.friction = p.material.rubber_pad_friction();
+        if part.is_some() {
+            *rigid.friction = self.pad_friction;
         }
         if self.torsion == PadTorsion::Patch {
             press_uniformly(rigid.solver_contacts, pad_rotation * Vector::Y, pad_rotation * Vector::Z);
