@@ -12,9 +12,10 @@ use grasp_bandit::trial::{
 use wasm_bindgen_test::wasm_bindgen_test;
 
 /// The golden set: (object, ix, iy, orientation, seed), each at the height the scan of a session with the
-/// same seed gives the cell: successes (ruler, garlic press, salt shaker handle), a slip on lift
-/// (triangle block's slopes), misses (the triangle block's parallel faces with a pad landing on it, the
-/// mug on empty table) and a drop in the shake (packing tape).
+/// same seed gives the cell: successes (ruler, garlic press, the triangle block's parallel faces, salt
+/// shaker handle, the packing tape's wall), a slip on lift (triangle block's slopes) and a miss (the mug
+/// on empty table). (Under the cosine moves and the earlier catalog the parallel faces were a miss with a
+/// pad landing on the block, and the packing tape a drop in the shake.)
 ///
 /// The round salt shaker held by its handle (15, 10, 2), seed 4, turns in the grip and needs putting
 /// back after the release, a motion that shows any difference at all. It once diverged in wasm (a grip
