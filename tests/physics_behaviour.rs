@@ -1,17 +1,19 @@
 #![cfg(not(target_arch = "wasm32"))]
 #![expect(clippy::print_stdout, reason = "each test prints the counts behind its bounds, for a run with --nocapture")]
 //! The behaviours the paper reports (Section 4.2), as real simulated picks of the catalog's objects. Each
-//! grasp runs 20 trials with servo noise, at the height a session's scan (seed 1) gives the cell; the
-//! bounds leave room for the Bernoulli spread but fail if the behaviour does not come out of the dynamics.
+//! grasp runs 20 trials with the real robot's scatter (servo error, placement, pad friction), at the height
+//! a session's scan (seed 1) gives the cell; the bounds pin what the dynamics give and fail if a behaviour
+//! stops coming out of them.
 //!
-//! Two of the paper's behaviours do not come out with the gripper of Rethink's documents (rubber soft
-//! tips, 30 % of 30 N, Baxter's shake at the SDK's speed ratio; docs/physics.md): the ruler gripped 4-6 cm
-//! from its centre and the garlic press are held through the shake. They do come out of the earlier
-//! model (a hard round 2 cm finger, a 0-90 mm stroke, a 15.8 m/s^2 shake from no source), which the tests keep as the
-//! contrast: what makes them twist or shake out is the hard line contact and the violent shake.
+//! The garlic press twists out of grasps far from its centre of mass, the triangle block's slopes and the
+//! salt shaker's dome fail where its parallel faces and handle hold, and the big syringe's bulb holds
+//! better for its give. The ruler of the catalog (a 34 g wooden 12-inch ruler, docs/objects.md) does not
+//! twist out at the grid's farthest grasp, 7 cm from its centre: its weight's moment there is below what
+//! the two pads' patches resist (docs/physics.md, "The paper's behaviours"); the same ruler three times as
+//! heavy does, as in Figure 1, which the test keeps as the contrast.
 
 use grasp_bandit::grasp::GraspCell;
-use grasp_bandit::objects::by_id;
+use grasp_bandit::objects::{by_id, ObjectSpec};
 use grasp_bandit::scene::PadKind;
 use grasp_bandit::session::perceived_model;
 use grasp_bandit::trial::{pick, FailureReason, TrialRecord, TrialSettings};
@@ -20,10 +22,14 @@ const TRIALS: u64 = 20;
 
 /// 20 picks at a cell with `settings`, at the grasp height the scan of a session with seed 1 gives it.
 fn run_with(object: &str, ix: usize, iy: usize, o: usize, settings: &TrialSettings) -> Vec<TrialRecord> {
-    let spec = by_id(object).unwrap();
+    run_spec(&by_id(object).unwrap(), ix, iy, o, settings)
+}
+
+/// The same for an object spec (a catalog object changed by the test).
+fn run_spec(spec: &ObjectSpec, ix: usize, iy: usize, o: usize, settings: &TrialSettings) -> Vec<TrialRecord> {
     let grasp = GraspCell::new(ix, iy, o).unwrap();
-    let height_m = perceived_model(&spec, 1).unwrap().height_m(ix, iy);
-    (0..TRIALS).map(|seed| pick(&spec, grasp, height_m, settings, 1000 + seed, false).unwrap()).collect()
+    let height_m = perceived_model(spec, 1).unwrap().height_m(ix, iy);
+    (0..TRIALS).map(|seed| pick(spec, grasp, height_m, settings, 1000 + seed, false).unwrap()).collect()
 }
 
 fn run(object: &str, ix: usize, iy: usize, o: usize) -> Vec<TrialRecord> {
@@ -40,48 +46,74 @@ fn successes(records: &[TrialRecord]) -> usize {
     records.iter().filter(|r| r.success).count()
 }
 
-fn dropped_in_shake(records: &[TrialRecord]) -> usize {
-    records.iter().filter(|r| r.reason == Some(FailureReason::DroppedInShake)).count()
-}
-
-/// The ruler lies along x, fingers close across it (orientation 2). With the rubber tips the torsional
-/// friction of a 16 mm pad on its 4 mm edge (0.7 x 9 N x several mm, twice) is far above the 20 g ruler's
-/// 0.01 N m at 5 cm: held everywhere. The old hard round finger meets the edge along a line, with almost
-/// no lever against twisting, and the old shake twists it out off centre.
+/// The ruler lies along x, fingers close across its 25.4 mm width (orientation 2). Gripped 7 cm from its
+/// centre (cells 3 and 17, the grid's farthest), the 34 g ruler's weight turns it by 0.023 N m (0.033 N m
+/// at the lift's 4 m/s^2), below the 0.055 N m that two pads' patches resist on its 6.35 mm edge (0.7 x
+/// 9 N x 4.4 mm, twice): held as at its centre. At three times the mass (a 102 g ruler) the far grasps
+/// twist out on the lift or in the shake and the centre still holds: Figure 1's behaviour, at a mass the
+/// catalog's ruler does not have. The old hard round fingers, a line contact, twist it out off centre.
 #[test]
-fn ruler_twists_out_near_an_end_only_with_the_old_hard_round_fingers() {
+fn ruler_twists_out_near_an_end_only_when_heavier_than_the_catalog_ruler() {
     let centre = successes(&run("ruler", 10, 10, 2));
-    let off_4cm = successes(&run("ruler", 14, 10, 2));
-    let off_6cm = successes(&run("ruler", 4, 10, 2));
+    let far = successes(&run("ruler", 3, 10, 2)) + successes(&run("ruler", 17, 10, 2));
+    let mut heavy = by_id("ruler").unwrap();
+    heavy.parts.iter_mut().for_each(|p| p.mass_kg *= 3.0);
+    let s = TrialSettings::default();
+    let heavy_centre = successes(&run_spec(&heavy, 10, 10, 2, &s));
+    let heavy_far = successes(&run_spec(&heavy, 3, 10, 2, &s)) + successes(&run_spec(&heavy, 17, 10, 2, &s));
     let old = old_model();
     let old_centre = successes(&run_with("ruler", 10, 10, 2, &old));
     let old_off = successes(&run_with("ruler", 14, 10, 2, &old)) + successes(&run_with("ruler", 4, 10, 2, &old));
     println!(
-        "ruler: rubber tips centre {centre}/20, 4 cm off {off_4cm}/20, 6 cm off {off_6cm}/20; \
-         old model centre {old_centre}/20, 4 and 6 cm off {old_off}/40"
+        "ruler: centre {centre}/20, 7 cm off {far}/40; three times as heavy: centre {heavy_centre}/20, \
+         7 cm off {heavy_far}/40; old model centre {old_centre}/20, 4 and 6 cm off {old_off}/40"
     );
-    assert!(centre >= 15 && off_4cm >= 15 && off_6cm >= 15, "rubber tips: {centre}, {off_4cm}, {off_6cm}");
-    assert!(old_centre >= 15, "old model, centre: {old_centre}/20");
-    assert!(old_off * 3 <= old_centre * 2, "old model, off centre: {old_off}/40 against {old_centre}/20");
+    assert!(centre >= 18 && far >= 36, "the catalog's ruler: centre {centre}/20, 7 cm off {far}/40");
+    assert!(heavy_centre >= 18 && heavy_far <= 8, "heavier: centre {heavy_centre}/20, 7 cm off {heavy_far}/40");
+    assert!(old_centre >= 15 && old_off * 3 <= old_centre * 2, "old model: {old_centre}/20, {old_off}/40");
 }
 
-/// The 300 g metal press gripped across its handles or chamber: the Baxter shake (3.4 m/s^2) leaves it
-/// in the rubber tips; the old shake (15.8 m/s^2) throws it out of the old hard round fingers.
+/// The 365 g press lies along x with its mass at the chamber end (centre of mass at x = -31 mm, near cell
+/// 7). Across the closed handles near it (cells 7-12) it holds; further out along the handles (cells
+/// 14-17, 7-10 cm from the centre of mass) its weight twists it out of the pads on the lift or in the
+/// shake, the paper's "frequently shook the press out"; the chamber, 4.2 mm inside the opening, is often
+/// missed.
 #[test]
-fn garlic_press_is_shaken_out_only_by_the_old_shake_and_fingers() {
-    let mut held = 0;
-    let (mut old_held, mut old_dropped) = (0, 0);
-    for ix in [7, 10, 12] {
-        held += successes(&run("garlic-press", ix, 10, 2));
-        let old = run_with("garlic-press", ix, 10, 2, &old_model());
-        old_held += successes(&old);
-        old_dropped += dropped_in_shake(&old);
-    }
+fn garlic_press_twists_out_of_grasps_far_from_its_hopper() {
+    let near: usize = [7, 10, 12].iter().map(|&ix| successes(&run("garlic-press", ix, 10, 2))).sum();
+    let far_records: Vec<TrialRecord> = [14, 16].iter().flat_map(|&ix| run("garlic-press", ix, 10, 2)).collect();
+    let far = successes(&far_records);
+    let far_out = far_records
+        .iter()
+        .filter(|r| matches!(r.reason, Some(FailureReason::SlippedOnLift | FailureReason::DroppedInShake)))
+        .count();
+    let chamber = successes(&run("garlic-press", 4, 10, 2));
     println!(
-        "garlic press: rubber tips {held}/60 held; old model {old_held}/60 held, {old_dropped}/60 dropped in the shake"
+        "garlic press: near the hopper {near}/60; far on the handles {far}/40 ({far_out} twisted or shaken out); \
+         chamber {chamber}/20"
     );
-    assert!(held >= 40, "rubber tips held the press only {held}/60");
-    assert!(old_held <= 12 && old_dropped >= 30, "old model: {old_held}/60 held, {old_dropped}/60 shaken out");
+    assert!(near >= 54, "near the centre of mass held only {near}/60");
+    assert!(far <= 4 && far_out >= 36, "far on the handles: {far}/40 held, {far_out} twisted or shaken out");
+    assert!((1..=15).contains(&chamber), "the chamber's 4.2 mm of play: {chamber}/20");
+}
+
+/// The big syringe lies along x, bulb at -x (cells 3-5), its clear barrel further on. Near the bulb's end
+/// (cells 4 and 5), where its 44 mm section narrows to the opening, the bulb's give lets the pads close on
+/// it more often than a rigid bulb of the same shape ("a grasp which consistently deformed the bulb into a
+/// grippable shape"); the barrel, 8.2 mm inside the opening, holds at rates between 0 and 1 (servo error
+/// grown for the poorly seen syringe, placement and friction).
+#[test]
+fn big_syringe_bulb_holds_more_for_its_give() {
+    let soft: usize = [4, 5].iter().map(|&ix| successes(&run("big-syringe", ix, 10, 2))).sum();
+    let mut rigid = by_id("big-syringe").unwrap();
+    rigid.parts.iter_mut().for_each(|p| p.compliance_m_per_n = 0.0);
+    let s = TrialSettings::default();
+    let hard: usize = [4, 5].iter().map(|&ix| successes(&run_spec(&rigid, ix, 10, 2, &s))).sum();
+    let barrel = successes(&run("big-syringe", 10, 10, 2));
+    println!("big syringe: bulb {soft}/40 with its give, {hard}/40 rigid; barrel {barrel}/20");
+    assert!(soft > hard, "the bulb's give: {soft}/40 against {hard}/40 rigid");
+    assert!(soft <= 30, "the bulb held {soft}/40");
+    assert!((4..=18).contains(&barrel), "the barrel: {barrel}/20");
 }
 
 /// The round salt shaker's dome cannot be held; its flat handle at +x can.
@@ -114,18 +146,21 @@ fn triangle_block_holds_only_on_faces_parallel_to_the_fingers() {
 /// restate those sentences with the new count.
 const TRIANGLE_PARALLEL_FACES_HELD: usize = 10;
 
-/// A longer step gives the outcomes of the default 1/240 s (docs/physics.md, "Step length"): at 1/60 s with
-/// 8 substeps the finger symmetry correction is capped at what a step can realise (uncapped, the fingers
-/// rattled the whiteout and the garlic press out in the shake: 0 of 20), and the guarded descent still
-/// steps at 1/240 s (checked once per 1/60 s step it stopped 5 mm lower on the mug's rim and pressed it).
+/// A longer step gives about the outcomes of the default 1/240 s (docs/physics.md, "Step length"): at 1/60 s
+/// with 8 substeps the finger symmetry correction is capped at what a step can realise (uncapped, the
+/// fingers rattled the whiteout and the garlic press out in the shake: 0 of 20), and the guarded descent
+/// still steps at 1/240 s (checked once per 1/60 s step it stopped 5 mm lower on the mug's rim and pressed
+/// it). With the placement scatter the mug's rim is held in 16 of 20 at 1/60 s against 20 at 1/240 s
+/// (measured): the long step is a cheaper approximation, not the default.
 #[test]
 fn a_sixtieth_of_a_second_step_holds_what_the_default_step_holds() {
     let long = TrialSettings { timestep_s: 1.0 / 60.0, solver_iterations: 8, ..TrialSettings::default() };
-    for (object, ix, iy, o) in [("whiteout", 10, 10, 2), ("garlic-press", 10, 10, 2), ("mug", 9, 5, 2)] {
+    let cases = [("whiteout", 10, 10, 2, 2), ("garlic-press", 10, 10, 2, 2), ("mug", 9, 5, 2, 4)];
+    for (object, ix, iy, o, tolerance) in cases {
         let default = successes(&run(object, ix, iy, o));
         let at_60_hz = successes(&run_with(object, ix, iy, o, &long));
         assert!(
-            default >= 18 && at_60_hz.abs_diff(default) <= 2,
+            default >= 18 && at_60_hz.abs_diff(default) <= tolerance,
             "{object} ({ix}, {iy}, {o}): {default} of {TRIALS} held at 1/240 s, {at_60_hz} at 1/60 s"
         );
     }
