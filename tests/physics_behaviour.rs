@@ -75,7 +75,7 @@ fn ruler_twists_out_near_an_end_only_when_heavier_than_the_catalog_ruler() {
 
 /// The 365 g press lies along x with its mass at the chamber end (centre of mass at x = -31 mm, near cell
 /// 7). Across the closed handles near it (cells 7-12) it holds; further out along the handles (cells
-/// 14-17, 7-10 cm from the centre of mass) its weight twists it out of the pads on the lift or in the
+/// 14 and 16, 7 and 9 cm from the centre of mass) its weight twists it out of the pads on the lift or in the
 /// shake, the paper's "frequently shook the press out"; the chamber, 4.2 mm inside the opening, is often
 /// missed.
 #[test]
