@@ -17,13 +17,14 @@ export const STEPS = Object.freeze([
     paper: 'Before learning, the robot grasped the ruler near one end; as it lifted, the ruler twisted out of ' +
       'the fingers and fell. After learning it grasped the ruler near its middle, where it balances. ' +
       '(Table 1: 6 of 10 picks at the prior\'s grasp, 7 of 10 at the learned one.)',
-    here: "The ruler does not twist out here. The prior's favourite grasp (arm 806, 2 cm along the ruler and " +
-      "1 cm across it from its middle) closes on nothing, as do the next ones: PCB rejects each at its first " +
-      "failure (18 misses) until arm " +
-      "882, at the ruler's middle, holds three times and is accepted after 21 picks. The check: 0 of 10 at " +
-      "the prior's grasp, 10 of 10 at the learned one, so learning still moves the grasp to the middle, for" +
-      " another reason than the paper's (measured 2026-12-21).",
-    expect: { decision: 'accepted', training: [3, 21] },
+    here: "The ruler does not twist out here: the simulated ruler, a 34 g wooden one, is held even 7 cm " +
+      "from its middle (a 100 g one twists out there). What the first grasps do instead: the prior's " +
+      "favourites (arm 806 and on) lie 1 cm to the side of the ruler's centre line, so one pad lands on the " +
+      "25 mm wide ruler and the fingers close on nothing; PCB rejects each at its first failure (20 misses) " +
+      "until arm 882, on the centre line at the ruler's middle, holds three times and is accepted after 23 " +
+      "picks: 0 of 10 at the prior's grasp, 10 of 10 at the learned one. At seed 1 the same happens in 11 " +
+      "picks (arm 886). For the twist-out itself, see the garlic press (measured 2026-12-21).",
+    expect: { decision: 'accepted', training: [3, 23] },
   },
   {
     id: 'triangle-block',
@@ -34,7 +35,7 @@ export const STEPS = Object.freeze([
     paper: 'The prior\'s first grasps closed on the sloped sides: the fingers slid up the slopes and pinched the ' +
       'block out. The robot kept trying until it gripped the two parallel sides, flush with the fingers ' +
       '(0 of 10 before learning, 7 of 10 after).',
-    here: "Here no grasp is found. 29 picks close on nothing and 21 let the block slip as it lifts; the grasps " +
+    here: "Here no grasp is found. 27 picks close on nothing and 23 let the block slip as it lifts; the grasps " +
       "on its parallel faces, which hold in about half of the picks, are rejected at their first failure, " +
       "so PCB spends its 50 picks without a success and returns arm 798 (0 of 10 at the check, measured " +
       "2026-12-21).",
@@ -63,23 +64,26 @@ export const STEPS = Object.freeze([
       'the pitcher, and servoing on it was imprecise: learning gained little (4 of 10 before, 4 of 10 after).',
     here: "The IR misses the pitcher's clear parts here too (the scan view's hollow grey dots), but the " +
       "grasp the prior builds from what it does see (arm 902) holds three times and is accepted after 3 " +
-      "picks, 9 of 10 at the check. The simulated servo's error does not grow when the IR sees little, as " +
-      "the paper says the real robot's did (measured 2026-12-21).",
+      "picks, 9 of 10 at the check. The servo's error does grow here where the IR sees little (three times " +
+      "the ±3 mm for an object it cannot see at all; the pitcher's handle alone is seen), but this grasp, " +
+      "across the handle, has room for it (measured 2026-12-21).",
     expect: { decision: 'accepted', training: [3, 3] },
   },
   {
     id: 'garlic-press',
-    title: 'The garlic press: heavy, shaken out',
+    title: 'The garlic press: heavy, twisted out',
     object: 'garlic-press',
     seed: 1,
     picks: 'decision',
     paper: 'Simple in shape but heavy: grasps that would have held a lighter object let the shake throw the ' +
       'press out of the fingers, and even after 50 training picks only 2 of 10 held.',
-    here: "The press is not shaken out here: the prior's favourite grasp (arm 906) lets it slip as it lifts, " +
-      "the next one (arm 886) holds three times and is accepted after 4 picks, and it holds 10 of 10 " +
-      "through the shake (0 of 10 at the prior's grasp). The Baxter shake's acceleration is far below what " +
-      "the rubber pads' friction holds (measured 2026-12-21).",
-    expect: { decision: 'accepted', training: [3, 4] },
+    here: "Here the press shows what the paper's ruler did. Its mass sits at the chamber end, and the " +
+      "prior's favourite grasp (arm 906) is far out on the handles, 9 cm from the centre of mass: as the arm " +
+      "lifts, the press twists out of the pads and slips; so does the next (arm 902). Arm 882, nearer the " +
+      "chamber, holds three times and is accepted after 5 picks: 0 of 10 at the prior's grasp, 10 of 10 at " +
+      "the learned one. Near its centre of mass the rubber pads hold it through the shake (measured " +
+      "2026-12-21).",
+    expect: { decision: 'accepted', training: [3, 5] },
   },
   {
     id: 'shoe',
