@@ -56,10 +56,10 @@ impl Kernel {
     /// (docs/learner.md, "Parameters"), rounded to two digits. `grasp-bandit oracle-bandit --objects
     /// brush,shoe,blue-salt-shaker,mug,wooden-train,icosahedron --fit-kernel` reproduces them.
     pub const DEFAULT: Kernel = Kernel {
-        along: LogLikelihoodRatios { success: 2.12, failure: -2.08 },
-        across: LogLikelihoodRatios { success: 2.13, failure: -1.38 },
-        oblique: LogLikelihoodRatios { success: 2.10, failure: -1.47 },
-        turned: LogLikelihoodRatios { success: 1.72, failure: -1.16 },
+        along: LogLikelihoodRatios { success: 1.09, failure: -0.76 },
+        across: LogLikelihoodRatios { success: 1.59, failure: -1.14 },
+        oblique: LogLikelihoodRatios { success: 1.15, failure: -0.77 },
+        turned: LogLikelihoodRatios { success: 0.99, failure: -0.65 },
     };
 
     /// The relation classes by index, as the kernel's fields and their JSON names: a [`Neighbours`]
