@@ -128,6 +128,7 @@ fn twist_out_torque_nm(torsion: PadTorsion, grip_force_n: f32) -> f32 {
 }
 
 #[test]
+#[expect(clippy::print_stdout, reason = "the measured torques beside the statics, for a run with --nocapture")]
 fn a_gripped_block_twists_out_at_the_torsion_of_a_uniformly_pressed_patch() {
     // Statics of two pads pressing 9 N each uniformly over 16 x 37 mm with rubber's friction: each resists
     // mu F r_mean, r_mean the patch's mean distance from its centre.

@@ -18,8 +18,8 @@ use serde::{Deserialize, Serialize};
 /// distance from the points' centre. On a flat face the points are the corners of the overlap, so the
 /// twist is levered at the corners: for a square patch 1.85 times, for a strip 2 times the torsion of the
 /// same force pressed uniformly over the patch, whose lever is the patch's mean distance from its centre
-/// (Coulomb friction over a uniform pressure distribution: torque = mu N r_mean; for a disc of radius R,
-/// r_mean = 2R/3, as in the classic flat-disc clutch formula).
+/// (Coulomb friction over a uniform pressure distribution: `torque = mu N r_mean`; for a disc of radius
+/// `R`, `r_mean = 2R/3`, as in the classic flat-disc clutch formula).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[serde(rename_all = "snake_case")]
