@@ -52,16 +52,11 @@ impl<'a> ObjectShapes<'a> {
 
     /// Collider builders of the parts, in part order (see [`super::Part::collider`]), sharing the shapes.
     pub fn colliders(&self) -> impl Iterator<Item = ColliderBuilder> + '_ {
-        self.object.parts.iter().zip(&self.shapes).map(|(part, shape)| part.collider_with(shape.clone()))
+        self.parts().map(|(part, shape)| part.collider_with(shape.clone()))
     }
 
     /// Highest point of the object in its reference pose, metres (at least 0: the table top).
     pub fn reference_top_m(&self) -> f32 {
-        self.object
-            .parts
-            .iter()
-            .zip(&self.shapes)
-            .map(|(part, shape)| shape.compute_aabb(&part.pose()).maxs.z)
-            .fold(0.0, f32::max)
+        self.parts().map(|(part, shape)| shape.compute_aabb(&part.pose()).maxs.z).fold(0.0, f32::max)
     }
 }
