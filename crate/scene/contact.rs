@@ -1,12 +1,11 @@
 //! What happens where a rubber pad meets the object: rapier's contact-modification hook on the pad
-//! colliders sets each manifold's friction from the pad's rubber against the part's material, gives the
-//! manifold the twist resistance of a uniformly pressed patch, and lets compliant parts (a squeeze bulb)
+//! colliders sets each manifold's friction to the rubber's (the scene's drawn `pad_friction`, the same
+//! against every material), gives the manifold the twist resistance of a uniformly pressed patch, and lets compliant parts (a squeeze bulb)
 //! give under the squeeze.
 //!
 //! Rapier 0.36 gives a manifold one friction coefficient and no per-contact softness, so all three are
 //! done per manifold here (docs/physics.md, "Pads").
 
-use crate::objects::Material;
 use rapier3d::prelude::*;
 use serde::{Deserialize, Serialize};
 
@@ -56,9 +55,6 @@ pub fn patch_lever_m(p_m: f32, q_m: f32) -> f32 {
 /// How one object collider meets a rubber pad. Indexed by the collider's `user_data`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PartSurface {
-    /// The part's material. The pads' friction is the same against every material (the scene's drawn
-    /// `pad_friction`; [`Material::rubber_pad_friction`] says why).
-    pub material: Material,
     /// Give of a compliant part under the squeeze, metres per newton (see
     /// [`crate::objects::Part::compliance_m_per_n`]); zero for a rigid part.
     pub compliance_m_per_n: f32,

@@ -149,11 +149,7 @@ impl Scene {
             parts: object
                 .parts
                 .iter()
-                .map(|p| PartSurface {
-                    material: p.material,
-                    compliance_m_per_n: p.compliance_m_per_n,
-                    max_give_m: p.max_give_m,
-                })
+                .map(|p| PartSurface { compliance_m_per_n: p.compliance_m_per_n, max_give_m: p.max_give_m })
                 .collect(),
             grip_force_n: 0.0,
             squeezing: false,
