@@ -4,7 +4,7 @@
 use grasp_bandit::grasp::GraspCell;
 use grasp_bandit::objects::{by_id, visible_share, ObjectShapes, ObjectSpec, Part, PartShape};
 use grasp_bandit::session::perceived_height_m;
-use grasp_bandit::trial::{pick, TrialError, TrialSettings};
+use grasp_bandit::trial::{pick, TrialSettings};
 use wasm_bindgen_test::wasm_bindgen_test;
 
 /// A box part of full size `size_m` at `centre_m`.
@@ -121,12 +121,7 @@ fn a_placed_object_rests_near_its_mark() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn scatter_settings_out_of_range_are_refused() {
-    let ruler = by_id("ruler").unwrap();
-    let g = GraspCell::new(10, 10, 2).unwrap();
-    let bad = |s: TrialSettings| match pick(&ruler, g, 0.005, &s, 0, false) {
-        Err(TrialError::Setting(e)) => e.name,
-        other => panic!("expected a setting error, got {other:?}"),
-    };
+    let bad = super::physics_trial::refused_setting;
     let d = TrialSettings::default();
     assert_eq!(bad(TrialSettings { poor_view_servo_gain: f32::NAN, ..d }), "poor_view_servo_gain");
     assert_eq!(bad(TrialSettings { poor_view_servo_gain: -1.0, ..d }), "poor_view_servo_gain");

@@ -133,14 +133,21 @@ fn a_success_records_poses_and_leaves_the_object_in_place() {
     assert!(r.displacement_m < 0.02, "put back {} m away", r.displacement_m);
 }
 
+/// The name of the setting a pick of the ruler with `settings` refuses (panics if the pick is not refused
+/// for a setting).
+pub(crate) fn refused_setting(settings: TrialSettings) -> &'static str {
+    let g = GraspCell::new(10, 10, 2).unwrap();
+    match pick(&by_id("ruler").unwrap(), g, 0.005, &settings, 0, false) {
+        Err(TrialError::Setting(e)) => e.name,
+        other => panic!("expected a setting error, got {other:?}"),
+    }
+}
+
 #[wasm_bindgen_test(unsupported = test)]
 fn bad_settings_and_grasps_are_typed_errors() {
     let ruler = by_id("ruler").unwrap();
     let g = GraspCell::new(10, 10, 2).unwrap();
-    let bad = |s: TrialSettings| match pick(&ruler, g, 0.005, &s, 0, false) {
-        Err(TrialError::Setting(e)) => e.name,
-        other => panic!("expected a setting error, got {other:?}"),
-    };
+    let bad = refused_setting;
     assert_eq!(bad(TrialSettings { servo_noise_m: f32::NAN, ..Default::default() }), "servo_noise_m");
     assert_eq!(bad(TrialSettings { servo_noise_rad: -0.1, ..Default::default() }), "servo_noise_rad");
     assert_eq!(bad(TrialSettings { grip_force_n: -5.0, ..Default::default() }), "grip_force_n");
