@@ -212,6 +212,9 @@ fn trial_settings_are_checked_before_any_pick() {
     assert_usage_error(&unknown, &["--trial", "no trial setting \"servo_noise\"", "servo_noise_m"]);
     let weak = grasp_bandit_within(&["table1", "--trial", r#"{"grip_force_n": -1}"#], CHECK_LIMIT);
     assert_usage_error(&weak, &["--trial", "grip_force_n"]);
+    // An f32 setting is written as given, not as its widened f64 (1.600000023841858).
+    let fast = grasp_bandit_within(&["table1", "--trial", r#"{"speed_ratio": 1.6}"#], CHECK_LIMIT);
+    assert_usage_error(&fast, &["trial setting `speed_ratio` = 1.6 is invalid: above 0 and at most 1"]);
     let junk = grasp_bandit_within(&["table1", "--trial", "rubber"], CHECK_LIMIT);
     assert_usage_error(&junk, &["--trial", "not a JSON object"]);
 }

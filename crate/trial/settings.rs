@@ -139,14 +139,25 @@ impl Default for TrialSettings {
 
 /// A setting out of its range.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
-#[error("trial setting `{name}` = {value} is invalid: {expected}")]
+#[error("trial setting `{name}` = {} is invalid: {expected}", as_given(*.value))]
 pub struct SettingError {
     /// The setting's field name in [`TrialSettings`].
     pub name: &'static str,
-    /// The value given.
+    /// The value given (an `f32` setting widened to `f64`).
     pub value: f64,
     /// Its range, in words.
     pub expected: &'static str,
+}
+
+/// A checked value as the user wrote it: an `f32` setting widened to `f64` is written as the `f32` it is
+/// (`1.6`, not `1.600000023841858`, which is what the widened value prints); an `f64` as it is.
+pub fn as_given(value: f64) -> String {
+    let narrow = value as f32;
+    if f64::from(narrow) == value {
+        narrow.to_string()
+    } else {
+        value.to_string()
+    }
 }
 
 impl TrialSettings {

@@ -12,7 +12,7 @@ use crate::evaluation::oracle::{OracleBanditError, MAX_RUNS};
 use crate::perception::PerceptionError;
 use crate::scan::ScanError;
 use crate::study::StudyError;
-use crate::trial::SettingError;
+use crate::trial::{as_given, SettingError};
 use wasm_bindgen::prelude::*;
 
 /// One step from a struct to the field a check refused.
@@ -183,14 +183,12 @@ impl Given {
 }
 
 /// A checked value as JS writes it: an `f32` setting widened to `f64` by the check is written as the `f32`
-/// it is (`0.3`, not `0.30000001192092896`).
+/// it is (`0.3`, not `0.30000001192092896`), the rule of the trial settings' own messages.
 fn js_number(value: f64) -> JsValue {
-    let narrow = value as f32;
-    if f64::from(narrow) == value {
-        // Rust writes an f32 in its shortest form that reads back as the same f32; JS reads it (Rust's own
-        // float parser would add 15 KB to the gzipped package).
-        JsValue::from_f64(js_sys::parse_float(&narrow.to_string()))
-    } else {
-        JsValue::from_f64(value)
+    if !value.is_finite() {
+        // Rust writes "inf", which JS does not read.
+        return JsValue::from_f64(value);
     }
+    // JS reads Rust's shortest form (Rust's own float parser would add 15 KB to the gzipped package).
+    JsValue::from_f64(js_sys::parse_float(&as_given(value)))
 }
