@@ -2,9 +2,10 @@
 
 use grasp_bandit::bandit::{Algorithm, Decision, OutcomeKind};
 use grasp_bandit::evaluation::{evaluate_object, Block, CHECK_PICKS};
+use grasp_bandit::grasp::GraspCell;
 use grasp_bandit::objects;
 use grasp_bandit::session::{CheckRound, LearningSession, SessionConfig, SessionError};
-use grasp_bandit::trial::Count;
+use grasp_bandit::trial::{self, Count};
 use wasm_bindgen_test::wasm_bindgen_test;
 
 fn config(object: &str, seed: u64) -> SessionConfig {
@@ -96,4 +97,24 @@ fn the_marginal_round_draws_its_own_seeds_even_at_the_priors_arm() {
     let prior: Vec<u64> = (0..CHECK_PICKS).map(|i| CheckRound::Prior.seed(1, 878, i)).collect();
     let marginal: Vec<u64> = (0..CHECK_PICKS).map(|i| CheckRound::Marginal.seed(1, 878, i)).collect();
     assert!(prior.iter().all(|s| !marginal.contains(s)));
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn check_picks_are_the_trials_their_seeds_give_alone() {
+    // A check's picks share one set of the object's shapes and, for the transparent pitcher, its visible
+    // share (which widens the servo error): each must still be the trial its seed gives on its own. Arm
+    // 374 holds 4 of 8 in the oracle map, so the count tells seeds apart.
+    let session = LearningSession::new(config("clear-pitcher", 1)).unwrap();
+    let (arm, picks) = (374, 6);
+    let cell = GraspCell::from_arm(arm).unwrap();
+    let height_m = session.perception().model.height_m(cell.ix, cell.iy);
+    let settings = &session.config().trial;
+    let successes = (0..picks)
+        .filter(|&i| {
+            let seed = CheckRound::Marginal.seed(1, arm, i);
+            trial::pick(session.object(), cell, height_m, settings, seed, false).unwrap().success
+        })
+        .count() as u32;
+    assert!(successes > 0 && successes < picks, "a grasp that sometimes holds: {successes} of {picks}");
+    assert_eq!(session.check_arm(arm, picks, CheckRound::Marginal).unwrap(), Count { successes, picks });
 }

@@ -6,9 +6,9 @@ use super::streams::{STREAM_CHECK_MARGINAL, STREAM_CHECK_PRIOR};
 use super::{SessionConfig, SessionError};
 use crate::depth::HeightModel;
 use crate::grasp::GraspCell;
-use crate::objects::ObjectSpec;
+use crate::objects::{ObjectShapes, ObjectSpec};
 use crate::seed::derive_seed;
-use crate::trial::{self, Count};
+use crate::trial::{self, Count, TrialError};
 
 /// A round of check picks: the paper's Prior column (10 picks at the prior's best arm before training)
 /// or its Marginal column (10 picks at the learned arm after it). Each draws its own servo noise.
@@ -34,7 +34,9 @@ impl CheckRound {
 }
 
 /// `picks` fresh trials of `object` at `arm`, at the height `model` gives its cell, with seeds from
-/// (`config.seed`, round, arm, pick number).
+/// (`config.seed`, round, arm, pick number). The trials share one set of the object's shapes, and with it
+/// its visible share, which a transparent object's servo error needs and which costs thousands of rays
+/// (the records are those of [`trial::pick`]).
 pub fn check_arm(
     object: &ObjectSpec,
     config: &SessionConfig,
@@ -45,10 +47,11 @@ pub fn check_arm(
 ) -> Result<Count, SessionError> {
     let cell = GraspCell::from_arm(arm)?;
     let height_m = model.height_m(cell.ix, cell.iy);
+    let shapes = ObjectShapes::new(object).map_err(TrialError::from)?;
     let mut count = Count::default();
     for i in 0..picks {
         let seed = round.seed(config.seed, arm, i);
-        count.record(trial::pick(object, cell, height_m, &config.trial, seed, false)?.success);
+        count.record(trial::pick_shapes(&shapes, cell, height_m, &config.trial, seed, false)?.success);
     }
     Ok(count)
 }
