@@ -1,7 +1,7 @@
 // For each object with an oracle map (data/oracle/), how the prior of a session's scan ranks the arms that
 // hold: the rate of the prior's favourite arm, the mean rate of its ten favourites, how many inner arms hold
-// 0.7 of the time or more and the prior rank of the first of them, and how many arms lie strictly between
-// 0 and 1; at the end the shares of all inner arms that never, always and sometimes succeed. docs/table1.md's
+// 0.7 of the time or more and the prior rank of the first of them (rank 1: the favourite), and how many
+// arms lie strictly between 0 and 1; at the end the shares of all inner arms that never, always and sometimes succeed. docs/table1.md's
 // "what decides it" comes from it. Usage: node scripts/prior-ranks.mjs [SEED] (default 1, the maps' scan).
 // Needs pkg/ (scripts/build-pkg.sh).
 import { readFileSync, existsSync } from 'node:fs';
@@ -31,7 +31,7 @@ for (const o of core.objects()) {
   const good = ranked.filter((a) => rate.get(a) >= 0.7);
   const top10 = ranked.slice(0, 10).reduce((sum, a) => sum + rate.get(a), 0) / 10;
   const cell = (a) => { const g = core.armToGrasp(a); return `${a} (${g.ix}, ${g.iy}, ${g.orientation})`; };
-  const first = good.length ? `rank ${ranked.indexOf(good[0])}, arm ${cell(good[0])}` : '-';
+  const first = good.length ? `rank ${ranked.indexOf(good[0]) + 1}, arm ${cell(good[0])}` : '-';
   console.log(`${o.id.padEnd(18)} favourite ${cell(ranked[0])} at ${rate.get(ranked[0]).toFixed(2)}; ten favourites ${top10.toFixed(2)}; ` +
     `${good.length} arms at 0.7 or more, the first at ${first}; ${rates.length - never - always} between 0 and 1`);
 }
