@@ -1,7 +1,7 @@
 //! What happens where a rubber pad meets the object: rapier's contact-modification hook on the pad
 //! colliders sets each manifold's friction to the rubber's (the scene's drawn `pad_friction`, the same
-//! against every material), gives the manifold the twist resistance of a uniformly pressed patch, and lets compliant parts (a squeeze bulb)
-//! give under the squeeze.
+//! against every material), gives the manifold the twist resistance of a uniformly pressed patch, and lets
+//! compliant parts (a squeeze bulb) give under the squeeze.
 //!
 //! Rapier 0.36 gives a manifold one friction coefficient and no per-contact softness, so all three are
 //! done per manifold here (docs/physics.md, "Pads").

@@ -34,7 +34,7 @@ pub use pick::{
     MIN_FINGERTIP_HEIGHT_M, RESET_DISPLACEMENT_M, RESET_ROTATION_RAD,
 };
 pub use record::{BodyPose, FailureReason, PoseFrame, Stage, TrialRecord};
-pub use settings::{as_given, SettingError, TrialSettings};
+pub use settings::{SettingError, TrialSettings};
 
 /// Per-trial seeds, e.g. from (arm, trial number): see [`crate::seed`].
 pub use crate::seed::derive_seed;

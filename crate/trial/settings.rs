@@ -151,7 +151,7 @@ pub struct SettingError {
 
 /// A checked value as the user wrote it: an `f32` setting widened to `f64` is written as the `f32` it is
 /// (`1.6`, not `1.600000023841858`, which is what the widened value prints); an `f64` as it is.
-pub fn as_given(value: f64) -> String {
+pub(crate) fn as_given(value: f64) -> String {
     let narrow = value as f32;
     if f64::from(narrow) == value {
         narrow.to_string()

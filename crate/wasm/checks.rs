@@ -12,7 +12,8 @@ use crate::evaluation::oracle::{OracleBanditError, MAX_RUNS};
 use crate::perception::PerceptionError;
 use crate::scan::ScanError;
 use crate::study::StudyError;
-use crate::trial::{as_given, SettingError};
+use crate::trial::settings::as_given;
+use crate::trial::SettingError;
 use wasm_bindgen::prelude::*;
 
 /// One step from a struct to the field a check refused.
