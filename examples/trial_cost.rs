@@ -7,6 +7,7 @@
 //! cargo run --release --example trial_cost -- whiteout 882 1 30
 //! cargo run --release --example trial_cost -- whiteout 882 1 30 '{"timestep_s": 0.008333}'
 //! cargo run --release --example trial_cost -- whiteout 882 1 30 --stages
+//! cargo run --release --example trial_cost -- helicopter 858 1 3 --gaps
 //! ```
 //!
 //! The optional argument after TRIALS is a JSON object of trial settings (fields left out keep their
@@ -16,7 +17,9 @@
 //! simulated seconds per wall second, then how the failures ended (stage/reason: count). With `--stages`,
 //! a line per stage of the pick: its share of the stepping time, its simulated seconds, microseconds per
 //! world step and milliseconds per simulated second (each step timed from the end of the one before, so
-//! our per-step work is included, and the scene's build counts to the first step of the descent).
+//! our per-step work is included, and the scene's build counts to the first step of the descent). With
+//! `--gaps`, a line per trial: its seed, how it ended and the gap the fingers closed to, which tells what
+//! part of the object they hold (docs/objects.md's sizes).
 
 use grasp_bandit::grasp::GraspCell;
 use grasp_bandit::objects::{by_id, ObjectShapes};
@@ -37,14 +40,15 @@ struct StageCost {
 fn main() {
     let mut args: Vec<String> = std::env::args().skip(1).collect();
     let stages = args.iter().any(|a| a == "--stages");
-    args.retain(|a| a != "--stages");
+    let gaps = args.iter().any(|a| a == "--gaps");
+    args.retain(|a| a != "--stages" && a != "--gaps");
     let (object, arm, seed, trials, settings) = match args.as_slice() {
         [object, arm, seed, trials] => (object, arm, seed, trials, TrialSettings::default()),
         [object, arm, seed, trials, json] => {
             (object, arm, seed, trials, serde_json::from_str(json).unwrap_or_else(|e| panic!("settings: {e}")))
         }
         _ => {
-            eprintln!("usage: trial_cost OBJECT ARM SEED TRIALS [SETTINGS_JSON] [--stages]");
+            eprintln!("usage: trial_cost OBJECT ARM SEED TRIALS [SETTINGS_JSON] [--stages] [--gaps]");
             std::process::exit(2);
         }
     };
@@ -96,6 +100,16 @@ fn main() {
     if !ends.is_empty() {
         let ends: Vec<String> = ends.iter().map(|(end, n)| format!("{end}: {n}")).collect();
         println!("  failures: {}", ends.join(", "));
+    }
+    if gaps {
+        for (i, r) in (0u64..).zip(&records) {
+            let end = if r.success {
+                "held".to_owned()
+            } else {
+                format!("{}/{}", r.stage.name(), r.reason.map_or("none", |f| f.name()))
+            };
+            println!("  seed {}: {end}, grip gap {:.1} mm", seed + i, 1e3 * r.grip_gap_m);
+        }
     }
     if stages {
         let stepping_s: f64 = costs.values().map(|c| c.wall_s).sum();
