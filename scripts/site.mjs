@@ -49,7 +49,8 @@ function walk(file) {
     walk(target);
   }
 }
-for (const f of readdirSync(join(WEB, 'src'))) if (f.endsWith('.js')) walk(join(WEB, 'src', f));
+// The page's modules sit in one folder per view or concern (web/src/learn/, worker/, ...).
+for (const f of readdirSync(join(WEB, 'src'), { recursive: true })) if (f.endsWith('.js')) walk(join(WEB, 'src', f));
 for (const target of Object.values(importMap)) if (!target.endsWith('/')) needed.add(join(WEB, target));
 
 rmSync(OUT, { recursive: true, force: true });

@@ -1,4 +1,4 @@
-// Replays every step of the demo's tour (web/src/tour.js) in the npm package under Node, as the page plays
+// Replays every step of the demo's tour (web/src/tour/steps.js) in the npm package under Node, as the page plays
 // it (the same LearningSession, config and picks), and prints what each run gives: the picks with their arm,
 // cell, outcome and failure reason, the decision, and whether it matches the step's `expect`. Use it to
 // write a step's `here` caption from what the simulator does, and after a change of the physics to see
@@ -12,7 +12,7 @@ import { pathToFileURL } from 'node:url';
 const ROOT = resolve(import.meta.dirname, '..');
 const { values: opt } = parseArgs({ options: { pkg: { type: 'string', default: join(ROOT, 'pkg') }, step: { type: 'string' }, json: { type: 'boolean' } } });
 const core = await import(pathToFileURL(join(resolve(opt.pkg), 'node.mjs')).href);
-const { STEPS } = await import(pathToFileURL(join(ROOT, 'web', 'src', 'tour.js')).href);
+const { STEPS } = await import(pathToFileURL(join(ROOT, 'web', 'src', 'tour', 'steps.js')).href);
 
 const defaults = core.configDefaults().session;
 const out = [];

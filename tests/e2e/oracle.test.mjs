@@ -14,7 +14,7 @@ const ctx = fixture();
 /** The object the page opens on (the core's default session object); the truth and race tests use its map. */
 const FIRST_OBJECT = 'ruler';
 
-/** What the page says of the maps it has (truthtext.js mapsNote), as a pattern: `n` maps of `total` objects. */
+/** What the page says of the maps it has (web/src/truth/text.js mapsNote), as a pattern: `n` maps of `total` objects. */
 const mapsNotePattern = (n, total) =>
   n === total ? new RegExp(`Every one of the ${total} objects has an oracle map`) : new RegExp(`Oracle maps exist for ${n} of the ${total} objects`);
 

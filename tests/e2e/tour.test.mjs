@@ -1,5 +1,5 @@
 // The tour end to end: an address opens its step (object, seed and captions set), and every step played
-// gives what its caption says (web/src/tour.js `expect`; when the physics changes, this test says which step
+// gives what its caption says (web/src/tour/steps.js `expect`; when the physics changes, this test says which step
 // to rewrite). The steps run in turn on one page, as a teacher walks through them: each step sets up its own
 // session, so no step depends on the one before.
 
@@ -11,7 +11,7 @@ import { ROOT } from './server.mjs';
 import { ART, RUN_TIMEOUT_MS, fixture, withPage, shot } from './helpers.mjs';
 
 const ctx = fixture();
-const { STEPS } = await import(pathToFileURL(join(ROOT, 'web', 'src', 'tour.js')).href);
+const { STEPS } = await import(pathToFileURL(join(ROOT, 'web', 'src', 'tour', 'steps.js')).href);
 
 test('the tour covers the paper\'s examples, and an address opens its step', () => withPage(ctx, async ({ page }) => {
   for (const id of ['ruler', 'triangle-block', 'round-salt-shaker', 'clear-pitcher', 'garlic-press']) {

@@ -1,23 +1,25 @@
 // The page's start-up: the worker pool, the 3D view and the views drawn from the core's grid, the controls
-// filled from the core (defaults, algorithms, families), the controllers of the four views (learncontrol.js,
-// truthcontrol.js, studycontrol.js, tourcontrol.js) over the one state object (state.js), and the tabs.
+// filled from the core (defaults, algorithms, families), the controllers of the views (learn/, truth/,
+// study/, tour/: each folder's control.js) over the one state object (state.js), and the tabs.
 // Nothing here decides anything about grasps or arms: the core does, in the workers.
 
-import { createPool, poolSize } from './pool.js';
-import { OP } from './protocol.js';
-import { Grid } from './grid.js';
+import { createPool, poolSize } from './pool/pool.js';
+import { OP } from './pool/protocol.js';
+import { Grid } from './ui/grid.js';
 import { createState, controls } from './state.js';
-import * as views from './views.js';
-import { LearnView } from './learnview.js';
-import { OracleView } from './oracleview.js';
-import { StudyView } from './studyview.js';
-import { ConfidenceView } from './confidenceview.js';
-import { TourView } from './tourview.js';
-import { createLearn } from './learncontrol.js';
-import { createTruth } from './truthcontrol.js';
-import { createStudy } from './studycontrol.js';
-import { createTour } from './tourcontrol.js';
-import { $, queue, debounce } from './dom.js';
+import * as views from './ui/build.js';
+import { outcomeText } from './learn/cards.js';
+import { radioGroup, tabList } from './ui/a11y.js';
+import { LearnView } from './learn/view.js';
+import { OracleView } from './truth/view.js';
+import { StudyView } from './study/view.js';
+import { ConfidenceView } from './learn/confidence.js';
+import { TourView } from './tour/view.js';
+import { createLearn } from './learn/control.js';
+import { createTruth } from './truth/control.js';
+import { createStudy } from './study/control.js';
+import { createTour } from './tour/control.js';
+import { $, queue, debounce } from './ui/dom.js';
 
 const state = createState();
 const pool = createPool(poolSize());
@@ -67,7 +69,7 @@ async function start() {
   // Worker 0 fetches and compiles the wasm while this thread loads three.js (the largest module).
   let SceneView;
   try {
-    ({ SceneView } = await import('./scene3d.js'));
+    ({ SceneView } = await import('./scene3d/view.js'));
   } catch (e) {
     failToLoad(`three.js, which draws the robot, could not be loaded (${e.message}). It is installed in ` +
       'web/node_modules: run `make demo` in the repository (or `npm ci` in web/) and reload.');
@@ -93,7 +95,7 @@ async function start() {
   const { surfaces } = app;
   surfaces.scene = new SceneView($('view3d'), core.gripper);
   surfaces.scene.speed = Number($('speed').value);
-  surfaces.scene.onDone = (trial) => { $('phase').textContent = views.outcomeText(trial); };
+  surfaces.scene.onDone = (trial) => { $('phase').textContent = outcomeText(trial); };
   surfaces.scene.setWorkspace(grid);
   surfaces.learn = new LearnView(grid);
   surfaces.oracle = new OracleView(grid, labels);
@@ -115,7 +117,7 @@ async function start() {
   $('version').textContent = `core ${core.version}`;
   state.objects = await pool.session(OP.catalog);
   $('object-grid').replaceChildren(...views.objectButtons(state.objects, (o) => app.serial(() => app.learn.chooseObject(o))));
-  views.radioGroup($('object-grid'));
+  radioGroup($('object-grid'));
   mark('catalog');
   setStatus(`Core ${core.version} ready.`);
   app.refresh();
@@ -165,7 +167,7 @@ export function showView(name) {
 }
 app.showView = showView;
 
-views.tabList(document.querySelector('nav[role="tablist"]'), (tab) => showView(tab.dataset.view));
+tabList(document.querySelector('nav[role="tablist"]'), (tab) => showView(tab.dataset.view));
 app.learn.wire();
 app.truth.wire();
 app.study.wire();

@@ -1,9 +1,9 @@
 // The page's state, in one object: what the core has given (version, grid, catalog), the learning session
 // shown, what is running, the oracle maps (the truth), the race, the comparison and the study. Everything on
 // the page is drawn from it, and every control's enabled state and label is derived from it by
-// `controls()`. Only the controllers (learncontrol.js, truthcontrol.js, studycontrol.js, tourcontrol.js)
-// change it; the views (learnview.js, oracleview.js, studyview.js, confidenceview.js, tourview.js,
-// scene3d.js, and the builders of views.js, maps.js, chart.js) read what they are given.
+// `controls()`. Only the controllers (each view's control.js: learn/, truth/, study/, tour/) change it;
+// the views (each folder's view.js, learn/confidence.js, scene3d/view.js, and the builders of ui/ and
+// learn/cards.js) read what they are given.
 //
 // A new panel adds its own field here, its view module, and its controls to `controls()`.
 
@@ -12,7 +12,7 @@ export function createState() {
   return {
     /**
      * The core once loaded: {version, grid: Grid, protocol: {check_picks}, oracle (the oracle bandit's
-     * default config), defaults (configDefaults()), algorithms, families, gripper} (engine.js `load`).
+     * default config), defaults (configDefaults()), algorithms, families, gripper} (worker/engine.js `load`).
      */
     core: null,
     /** Why the page cannot start (a sentence with the command that fixes it), once it knows. */
@@ -50,7 +50,7 @@ export function createState() {
      */
     compare: { report: null, running: false, progress: 0, note: '' },
     /**
-     * The tour: the step shown (a tour.js step, null outside the tour) and whether its scripted run is
+     * The tour: the step shown (a tour/steps.js step, null outside the tour) and whether its scripted run is
      * playing, with the line under its buttons.
      */
     tour: { step: null, playing: false, note: '' },
@@ -127,7 +127,7 @@ export const raceWinner = (race) => (raceOver(race) && race.winner != null ? rac
 export function learningState(config, { scan, state, confidence }) {
   return {
     config,
-    /** The perception stages (engine.js perceptionOf): readings, depth map, model, prior, bestArm. */
+    /** The perception stages (worker/learning.js perceptionOf): readings, depth map, model, prior, bestArm. */
     scan,
     /** The core's per-arm state after the last pick: {S, F, policy, score, mean, pulls, successes}. */
     arms: state,

@@ -1,7 +1,7 @@
 // The study view's controller: runs the paper's Section 4.1 simulation in a worker other than the page's
 // session's, drawing Figure 4 as the partial reports arrive.
 
-import { OP } from './protocol.js';
+import { OP } from '../pool/protocol.js';
 
 /** The controller over `app` ({state, pool, surfaces, refresh}). */
 export function createStudy(app) {

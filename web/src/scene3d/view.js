@@ -1,11 +1,11 @@
-// The 3D view: on the stage of stage3d.js (table, camera, lights), the object built from the catalog's parts
-// (parts3d.js) and the gripper (gripper3d.js), both as the core simulates them, animated from the poses the
+// The 3D view: on the stage of stage.js (table, camera, lights), the object built from the catalog's parts
+// (parts.js) and the gripper (gripper.js), both as the core simulates them, animated from the poses the
 // rapier trial recorded (core frame, z up).
 
 import * as THREE from 'three';
-import { partMesh } from './parts3d.js';
-import { makeGripper, placeGripper, drawnSizes } from './gripper3d.js';
-import { createStage, workspaceGrid, makeTargetMarker, disposeChildren, poseAt } from './stage3d.js';
+import { partMesh } from './parts.js';
+import { makeGripper, placeGripper, drawnSizes } from './gripper.js';
+import { createStage, workspaceGrid, makeTargetMarker, disposeChildren, poseAt } from './stage.js';
 
 export class SceneView {
   /** `gripper`: the core's `gripperGeometry()` (the simulated gripper and table, metres). */
@@ -99,7 +99,7 @@ export class SceneView {
   }
 
   /**
-   * What is drawn of the gripper now (gripper3d.js `drawnSizes`), the gap between its pads, and whether the
+   * What is drawn of the gripper now (gripper.js `drawnSizes`), the gap between its pads, and whether the
    * whole gripper lies inside the camera's view (every corner of its bounding box).
    */
   drawn() {

@@ -3,8 +3,8 @@
 // level, the rule that fires, the algorithm's verdict and score, Thompson's draw). The density curve is
 // drawn from the core's samples; every probability shown is the core's, none is computed here.
 
-import { fit } from './maps.js';
-import { SUCCESS, FAILURE, OKABE_ITO } from './palette.js';
+import { fit } from '../ui/maps.js';
+import { SUCCESS, FAILURE, OKABE_ITO } from '../ui/palette.js';
 
 const RULE_WORDS = {
   untried: 'untried: nothing is known yet',

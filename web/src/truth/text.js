@@ -1,8 +1,8 @@
 // Text and DOM builders of the oracle maps' panels: the truth panel of the learning view, the race and the
 // comparison. Each takes plain data from the page's state (state.js) and returns elements or text.
 
-import { row } from './views.js';
-import { training, objectsWithMaps } from './state.js';
+import { row } from '../ui/build.js';
+import { training, objectsWithMaps } from '../state.js';
 
 // ---------------------------------------------------------------- the truth (oracle maps)
 

@@ -4,8 +4,8 @@
 // (worker.js), which hands the parsed files to the core; the page itself never reads a rate from a file.
 
 /** Where the maps are, relative to this module (so the page works from any folder of a host). */
-const INDEX_URL = new URL('../data/oracle-maps.json', import.meta.url);
-const MAPS_URL = new URL('../data/oracle/', import.meta.url);
+const INDEX_URL = new URL('../../data/oracle-maps.json', import.meta.url);
+const MAPS_URL = new URL('../../data/oracle/', import.meta.url);
 
 let index = null;
 const files = new Map();

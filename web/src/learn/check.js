@@ -1,4 +1,4 @@
-// Table 1's Prior vs Marginal check of a decided session, spread over the worker pool (pool.js).
+// Table 1's Prior vs Marginal check of a decided session, spread over the worker pool (pool/pool.js).
 
 /**
  * `picks` check picks at the prior's best arm (the Prior round) and at the decided arm (the Marginal round)

@@ -1,7 +1,7 @@
 // The tour's drawing: the list of steps (view "Tour of the paper", each a link to its address) and the bar
 // above the learning view with the step's captions, its buttons and its status line.
 
-import { stepAddress } from './tour.js';
+import { stepAddress } from './steps.js';
 
 export class TourView {
   constructor(doc = document) {

@@ -4,8 +4,8 @@
 
 import * as engine from './engine.js';
 import { OracleBench } from './oraclelane.js';
-import * as oracle from './oracle.js';
-import { OP } from './protocol.js';
+import * as oracle from './oraclemaps.js';
+import { OP } from '../pool/protocol.js';
 
 /**
  * The race: its bench (all the maps, scanned once, kept while the config stays the same: {key, bench}) and

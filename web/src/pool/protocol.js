@@ -1,4 +1,4 @@
-// The worker protocol's operations, named once for both sides: worker.js handles exactly these (and
+// The worker protocol's operations, named once for both sides: worker/worker.js handles exactly these (and
 // refuses any other), and the page calls them by these names (pool.js, the controllers). The message shapes:
 // the page posts {id, op, args}; the worker answers {id, result} or {id, error}, and for long operations
 // posts {id, progress} first.

@@ -1,11 +1,11 @@
 // The tour's controller: a step is opened from its address (`#tour/ruler`), sets the learning view's
 // object, algorithm, seed and parameters to the step's, and plays its scripted picks there; the step's bar
 // says what the paper reports and what the simulator does, and after the run whether it still gives what
-// the step says it gives (tour.js holds the steps).
+// the step says it gives (steps.js holds the steps).
 
-import { STEPS, stepAt } from './tour.js';
-import { training } from './state.js';
-import { $ } from './dom.js';
+import { STEPS, stepAt } from './steps.js';
+import { training } from '../state.js';
+import { $ } from '../ui/dom.js';
 
 /** The controller over `app` ({state, surfaces, refresh, serial, learn, showView}). */
 export function createTour(app) {

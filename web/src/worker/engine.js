@@ -12,7 +12,7 @@
  * Where the wasm package is served: `pkg/` beside `src/` (web/serve.mjs maps it to the repository's pkg/;
  * `make site` copies it there), so the page works from any folder of any static host.
  */
-const PKG_URL = new URL('../pkg/grasp_bandit.js', import.meta.url).href;
+const PKG_URL = new URL('../../pkg/grasp_bandit.js', import.meta.url).href;
 
 let wasm = null;
 
@@ -52,7 +52,7 @@ export async function load() {
 }
 
 /**
- * The arm grid as the core defines it, for the page's grid.js: `gridInfo()` ({grid_cells, orientations,
+ * The arm grid as the core defines it, for the page's ui/grid.js: `gridInfo()` ({grid_cells, orientations,
  * arm_count, cell_size_m}) and, from `armToGrasp` of every arm, each arm's cell and orientation (Uint8Arrays
  * by arm id: ix, iy, orientation) and each orientation's closing direction (closing_rad by orientation). The
  * page never computes an arm id itself, so the core's arm layout is written down in one place only.

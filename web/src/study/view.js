@@ -1,8 +1,8 @@
 // The study view: the controls filled from the core (the study's default runs, seed and family, the
 // families in words), Figure 4 and the results table of the core's study document, and the status line.
 
-import { renderStudy } from './study.js';
-import { row } from './views.js';
+import { renderStudy } from './figure4.js';
+import { row } from '../ui/build.js';
 
 export class StudyView {
   constructor(doc = document) {

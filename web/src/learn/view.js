@@ -3,13 +3,13 @@
 // training curve, the log, the result and the check. It reads the state it is given and keeps nothing but
 // its drawing surfaces.
 
-import * as views from './views.js';
-import * as text from './truthtext.js';
-import { training, listed } from './state.js';
-import { heatmap, scanView, priorMaps } from './maps.js';
-import { ArmMap } from './armmap.js';
-import { chart } from './chart.js';
-import { SUCCESS, FAILURE, MARKS } from './palette.js';
+import * as cards from './cards.js';
+import * as text from '../truth/text.js';
+import { training, listed } from '../state.js';
+import { heatmap, scanView, priorMaps } from '../ui/maps.js';
+import { ArmMap } from '../ui/armmap.js';
+import { chart } from '../ui/chart.js';
+import { SUCCESS, FAILURE, MARKS } from '../ui/palette.js';
 
 export class LearnView {
   /** `grid`: the core's grid (grid.js). The panels are the page's elements of these ids. */
@@ -30,8 +30,8 @@ export class LearnView {
   session(s) {
     this.perception(s);
     this.progress(s);
-    this.el.log.replaceChildren(...s.log.map(views.logRow).reverse());
-    this.el.summary.textContent = views.sessionSummary(s, training(s));
+    this.el.log.replaceChildren(...s.log.map(cards.logRow).reverse());
+    this.el.summary.textContent = cards.sessionSummary(s, training(s));
     this.result(s);
     this.check(s);
   }
@@ -66,19 +66,19 @@ export class LearnView {
 
   /** Pick `r`, just taken into `s`: its log row and the summary line (the canvases follow in `progress`). */
   pick(s, r) {
-    if (r.arm != null && r.trial) this.el.log.prepend(views.logRow(r));
-    this.el.summary.textContent = views.sessionSummary(s, training(s));
+    if (r.arm != null && r.trial) this.el.log.prepend(cards.logRow(r));
+    this.el.summary.textContent = cards.sessionSummary(s, training(s));
   }
 
   /** The result panel, shown once the session has decided. */
   result(s) {
     this.el.resultPanel.hidden = !s.decision;
-    if (s.decision) this.el.resultCard.replaceChildren(...views.resultCard(s, training(s)));
+    if (s.decision) this.el.resultCard.replaceChildren(...cards.resultCard(s, training(s)));
   }
 
   /** The check card; `data-done` marks a finished check (read by the e2e test). */
   check(s) {
-    this.el.checkCard.replaceChildren(...views.checkCard(s.check));
+    this.el.checkCard.replaceChildren(...cards.checkCard(s.check));
     this.el.checkCard.dataset.done = s.check?.prior ? '1' : '';
   }
 
@@ -121,7 +121,7 @@ export class LearnView {
   hover(s, x, y) {
     const arm = this.arms.armAt(x, y);
     if (arm == null) this.el.hover.innerHTML = '&nbsp;';
-    else this.el.hover.textContent = views.armDescription(arm, s, this.grid);
+    else this.el.hover.textContent = cards.armDescription(arm, s, this.grid);
     return arm;
   }
 }

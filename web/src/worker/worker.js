@@ -1,12 +1,12 @@
 // A Web Worker that runs the wasm core, so picks (rapier physics) and the study never block the page. The
-// page starts a small pool of them (pool.js); all run this same file.
-// The operations and messages are protocol.js's. A worker holds learning sessions by a key the page chooses
+// page starts a small pool of them (pool/pool.js); all run this same file.
+// The operations and messages are pool/protocol.js's. A worker holds learning sessions by a key the page chooses
 // (the page's own session is LIVE_SESSION), so one worker can serve the page's session and several others.
 
 import * as engine from './engine.js';
 import { Learning } from './learning.js';
 import { oracleOps } from './oracleops.js';
-import { OP } from './protocol.js';
+import { OP } from '../pool/protocol.js';
 
 /** Open learning sessions by key: {learning: Learning, config (as JSON), stop: boolean}. */
 const sessions = new Map();

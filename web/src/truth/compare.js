@@ -3,8 +3,8 @@
 // training picks, both as means over the objects with their 95 % intervals as bars, beside two reference
 // lines: the prior's grasp without learning, and the best grasp of every map.
 
-import { chart } from './chart.js';
-import { ALGORITHM_COLOURS } from './palette.js';
+import { chart } from '../ui/chart.js';
+import { ALGORITHM_COLOURS } from '../ui/palette.js';
 
 /**
  * Draws the comparison of `report` (null: a placeholder) on `canvas`, algorithms named by `names` (id ->

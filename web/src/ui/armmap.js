@@ -2,7 +2,7 @@
 // map, one panel per orientation, with each state's colour and mark and the hit test. Pure rendering of
 // arrays the core returned.
 
-import { armState } from './state.js';
+import { armState } from '../state.js';
 import { STATE_COLOURS, MARKS } from './palette.js';
 import { fit, ramp, drawImage, label, orientationImages, panelOrigins } from './maps.js';
 
@@ -41,7 +41,7 @@ export class ArmMap {
   }
 
   /**
-   * An oracle map (engine.js truthMap: `rates`, `covered` by arm id): each measured arm coloured by its true
+   * An oracle map (worker/engine.js truthMap: `rates`, `covered` by arm id): each measured arm coloured by its true
    * success rate on the ramp (0 dark, 1 bright), the others hatched. `marks`: [[arm, colour], ...] outlined;
    * `dots`: arms marked with a small white dot (e.g. the arms a session tried). The canvas's `data-covered`
    * counts the measured arms.

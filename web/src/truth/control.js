@@ -2,10 +2,10 @@
 // (the race of two algorithms and the comparison of all of them). It fetches maps and runs the race and the
 // comparison in the workers, changes the page's state (state.js) and asks the views to draw it.
 
-import { OP } from './protocol.js';
-import { hasMap, raceState, recordRaceStep, raceOver } from './state.js';
-import * as text from './truthtext.js';
-import { $, onNextFrame, onPointer } from './dom.js';
+import { OP } from '../pool/protocol.js';
+import { hasMap, raceState, recordRaceStep, raceOver } from '../state.js';
+import * as text from './text.js';
+import { $, onNextFrame, onPointer } from '../ui/dom.js';
 
 /** The controller over `app` ({state, pool, demo, surfaces, refresh}). */
 export function createTruth(app) {

@@ -2,9 +2,9 @@
 // Thompson and Uniform as curves of simple regret against their budget, PCB / OCB / OCB-tight / HDoC as
 // points (mean pulls, mean regret) with the 95 % interval of the pulls as a horizontal bar.
 
-import { chart } from './chart.js';
+import { chart } from '../ui/chart.js';
 
-import { ALGORITHM_COLOURS } from './palette.js';
+import { ALGORITHM_COLOURS } from '../ui/palette.js';
 
 const SHAPES = { 0: 'circle', 1: 'square', 5: 'triangle' };
 

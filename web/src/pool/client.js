@@ -1,7 +1,7 @@
-// Page side of the worker protocol (see worker.js): `call(op, args, onProgress)` returns a promise.
+// Page side of the worker protocol (see ../worker/worker.js): `call(op, args, onProgress)` returns a promise.
 
 export function createClient() {
-  const worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+  const worker = new Worker(new URL('../worker/worker.js', import.meta.url), { type: 'module' });
   const pending = new Map();
   let next = 1;
   worker.onmessage = (ev) => {

@@ -2,11 +2,12 @@
 // Marginal check, the policy table and the posterior panel's arm. It changes the page's state (state.js)
 // and asks the views to draw it; the core, in worker 0, decides everything about grasps and arms.
 
-import { OP, LIVE_SESSION as LIVE } from './protocol.js';
-import { learningState, recordPick, training } from './state.js';
-import * as views from './views.js';
+import { OP, LIVE_SESSION as LIVE } from '../pool/protocol.js';
+import { learningState, recordPick, training } from '../state.js';
+import * as views from '../ui/build.js';
+import { policyRows } from './cards.js';
 import { priorVsMarginal, checkRounds } from './check.js';
-import { $, onNextFrame, onPointer } from './dom.js';
+import { $, onNextFrame, onPointer } from '../ui/dom.js';
 
 /** The controller over `app` ({state, pool, demo, surfaces, refresh, setStatus, serial, truth}). */
 export function createLearn(app) {
@@ -125,7 +126,7 @@ export function createLearn(app) {
   async function drawPolicy() {
     const el = $('policy-table');
     try {
-      el.replaceChildren(...views.policyRows(await session(OP.policyTable, { params: params(), maxCount: state.core.defaults.policy.max_count })));
+      el.replaceChildren(...policyRows(await session(OP.policyTable, { params: params(), maxCount: state.core.defaults.policy.max_count })));
     } catch (e) {
       el.textContent = `policy: ${e.message}`;
     }

@@ -1,12 +1,12 @@
 // The arm grid as the core defines it: sizes from `gridInfo()`, each arm's cell and orientation from the
-// core's `armToGrasp` (read once at load by engine.js). The page never computes an arm id or a cell by
+// core's `armToGrasp` (read once at load by worker/engine.js). The page never computes an arm id or a cell by
 // itself, so the core's arm layout and its sizes are written down in one place: crate/grasp.
 
 /** Degrees of an angle in radians, rounded to a whole degree (for labels). */
 export const degrees = (rad) => Math.round((rad * 180) / Math.PI);
 
 export class Grid {
-  /** `doc`: engine.js's grid document ({grid_cells, orientations, arm_count, cell_size_m, ix, iy, orientation, closing_rad}). */
+  /** `doc`: worker/engine.js's grid document ({grid_cells, orientations, arm_count, cell_size_m, ix, iy, orientation, closing_rad}). */
   constructor(doc) {
     /** Cells per side of the model grid (and of each prior map). */
     this.cells = doc.grid_cells;

@@ -1,4 +1,4 @@
-// A small pool of Web Workers (worker.js), each with its own instance of the wasm core, so work made of
+// A small pool of Web Workers (../worker/worker.js), each with its own instance of the wasm core, so work made of
 // independent picks runs on several cores. Worker 0 starts at once and holds the page's learning session;
 // the others start on first use (or on `warm()`), so a page that never needs them pays for one only.
 

@@ -3,12 +3,12 @@
 // core's oracle bandit report as a chart and a table). It reads the state it is given and keeps nothing but
 // its drawing surfaces.
 
-import * as text from './truthtext.js';
-import { raceOver, raceWinner, listed } from './state.js';
-import { ArmMap } from './armmap.js';
-import { chart } from './chart.js';
+import * as text from './text.js';
+import { raceOver, raceWinner, listed } from '../state.js';
+import { ArmMap } from '../ui/armmap.js';
+import { chart } from '../ui/chart.js';
 import { renderComparison } from './compare.js';
-import { ALGORITHM_COLOURS, MARKS } from './palette.js';
+import { ALGORITHM_COLOURS, MARKS } from '../ui/palette.js';
 
 export class OracleView {
   /** `grid`: the core's grid (grid.js); `names`: algorithm id -> label. The panels are the page's elements. */
