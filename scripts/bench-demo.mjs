@@ -2,12 +2,17 @@
 // a pick animation, and the Prior vs Marginal check's time, each version in turn on the same wasm package
 // (pkg/), so the figures compare the page's JavaScript and nothing else.
 // Usage: node scripts/bench-demo.mjs [--base REV] [--runs N] [--cores N] [--objects ruler,helicopter,mug] [--seed 1]
+//        node scripts/bench-demo.mjs --table1 [--seed 1] [--cli target/release/grasp-bandit] [--cores N]
 //   --base   the git revision whose web/ is the baseline (default main)
 //   --runs   pages opened per version (default 5); the versions alternate, so load changes hit both alike
 //   --cores  also measure this version with navigator.hardwareConcurrency = N (its worker pool's size follows)
 //   --seed   the session seed set in both versions before the runs (their defaults may differ)
 // The time to interactive is the page's own mark (window.__demo.ttiFromNavigation_ms: the wasm core loaded, the
 // catalog drawn and the first object scanned, from navigation start); the tests do not time it.
+// With --table1: the Table 1 view's time for all 30 objects in this checkout's page (from the click on "Run
+// Table 1" to the last row, with the number of workers it ran on), and `grasp-bandit table1 --seed N` natively
+// (the CLI given, default target/release/grasp-bandit, all cores) in the same run, and their ratio; the rows of
+// both are compared.
 // Needs pkg/ (scripts/build-pkg.sh) and web/node_modules (npm ci in web/). Prints medians and every sample.
 
 import { execFileSync, spawn } from 'node:child_process';
@@ -19,8 +24,13 @@ import { animationFps, freePort, launchBrowser, openDemo, waitFor, ROOT } from '
 
 const { values: opt } = parseArgs({
   options: { base: { type: 'string', default: 'main' }, runs: { type: 'string', default: '5' }, cores: { type: 'string' },
-    objects: { type: 'string', default: 'ruler,helicopter,mug' }, seed: { type: 'string', default: '1' } },
+    objects: { type: 'string', default: 'ruler,helicopter,mug' }, seed: { type: 'string', default: '1' },
+    table1: { type: 'boolean' }, cli: { type: 'string', default: join(ROOT, 'target', 'release', 'grasp-bandit') } },
 });
+if (opt.table1) {
+  await benchTable1();
+  process.exit(0);
+}
 const runs = Number(opt.runs);
 if (!Number.isInteger(runs) || runs < 1) throw new Error(`--runs must be a whole number >= 1, got ${opt.runs}`);
 const objects = opt.objects.split(',');
@@ -104,5 +114,39 @@ for (const [name] of versions) {
     const m = median(xs);
     console.log(`  ${k.padEnd(22)} median ${m.toFixed(k === 'fps' ? 1 : 0).padStart(7)}  (x${(m / baseMedians[k]).toFixed(2)} of base)  ` +
       `samples ${xs.map((x) => x.toFixed(k === 'fps' ? 1 : 0)).join(', ')}`);
+  }
+}
+
+/** The Table 1 view on all 30 objects against `grasp-bandit table1` natively, in one run (--table1). */
+async function benchTable1() {
+  const seed = opt.seed;
+  const t0 = performance.now();
+  const native = JSON.parse(execFileSync(opt.cli, ['table1', '--seed', seed, '--json'], { encoding: 'utf8', maxBuffer: 1 << 28, stdio: ['ignore', 'pipe', 'ignore'] }));
+  const nativeMs = performance.now() - t0;
+  const server = await serve(ROOT);
+  const browser = await launchBrowser();
+  try {
+    const cores = opt.cores ? Number(opt.cores) : undefined;
+    const { context, page, loadError } = await openDemo(browser, server.page, { cores });
+    if (loadError) throw new Error(loadError);
+    await page.click('#tab-table1');
+    await page.fill('#t1-seed', seed);
+    await page.dispatchEvent('#t1-seed', 'change');
+    const t1 = Date.now();
+    await page.click('#btn-t1-run');
+    await page.waitForFunction(() => window.__demo.table1 && !window.__demo.state.table1.running, null, { timeout: 3600000 });
+    const wall = Date.now() - t1;
+    const { ms, workers, done } = await page.evaluate(() => window.__demo.table1);
+    const report = await page.evaluate(() => window.__demo.state.table1.report);
+    const same = JSON.stringify(report.objects) === JSON.stringify(native.objects);
+    await context.close();
+    console.log(`Table 1, seed ${seed}, ${done} objects:`);
+    console.log(`  the page's Table 1 view: ${(ms / 1000).toFixed(1)} s (${(wall / 1000).toFixed(1)} s click to last row) on ${workers} workers`);
+    console.log(`  grasp-bandit table1 --seed ${seed} natively: ${(nativeMs / 1000).toFixed(1)} s`);
+    console.log(`  ratio page / native: x${(ms / nativeMs).toFixed(2)}; rows ${same ? 'identical' : 'DIFFER'}`);
+    if (!same) process.exitCode = 1;
+  } finally {
+    await browser.close();
+    server.stop();
   }
 }

@@ -1,5 +1,6 @@
 // The screenshots of web/README.md, made from the page itself: the posterior panel after a few picks of the
-// ruler, and one step of the tour (the ruler's, played). Usage: node scripts/screenshots.mjs [--out DIR]
+// ruler, one step of the tour (the ruler's, played), and the Table 1 view run over every object at seed 1
+// (minutes on two cores; --table1-objects a,b,c runs only those). Usage: node scripts/screenshots.mjs [--out DIR]
 // (default web/screenshots/). Needs pkg/ (scripts/build-pkg.sh) and `npm ci` in web/; drives Debian's
 // /usr/bin/chromium through playwright-core (tests/e2e/server.mjs).
 
@@ -8,7 +9,7 @@ import { join, resolve } from 'node:path';
 import { parseArgs } from 'node:util';
 import { startServer, launchBrowser, openDemo, ROOT } from '../tests/e2e/server.mjs';
 
-const { values: opt } = parseArgs({ options: { out: { type: 'string', default: join(ROOT, 'web', 'screenshots') } } });
+const { values: opt } = parseArgs({ options: { out: { type: 'string', default: join(ROOT, 'web', 'screenshots') }, 'table1-objects': { type: 'string' } } });
 const out = resolve(opt.out);
 mkdirSync(out, { recursive: true });
 const server = await startServer();
@@ -45,7 +46,26 @@ try {
     await page.screenshot({ path: join(out, 'tour-step.png'), clip: { x: 0, y: 0, width: 1400, height: 1000 } });
     await context.close();
   }
-  console.log(`screenshots in ${out}: arm-states.png, posterior-panel.png, tour-step.png`);
+  // The Table 1 view, run to its end at seed 1.
+  {
+    const { page, context, loadError } = await openDemo(browser, server.page, { viewport: { width: 1400, height: 1000 } });
+    if (loadError) fail(loadError);
+    await page.click('#tab-table1');
+    await page.fill('#t1-seed', '1');
+    await page.dispatchEvent('#t1-seed', 'change');
+    if (opt['table1-objects']) {
+      await page.click('#t1-objects-box summary');
+      await page.click('#btn-t1-none');
+      for (const id of opt['table1-objects'].split(',')) await page.check(`#t1-objects input[value="${id}"]`);
+      await page.click('#t1-objects-box summary');
+    }
+    await page.click('#btn-t1-run');
+    await page.waitForFunction(() => window.__demo.table1 && !window.__demo.state.table1.running, null, { timeout: 3600000 });
+    await page.evaluate(() => window.scrollTo(0, 0));
+    await page.screenshot({ path: join(out, 'table1-view.png'), fullPage: true });
+    await context.close();
+  }
+  console.log(`screenshots in ${out}: arm-states.png, posterior-panel.png, tour-step.png, table1-view.png`);
 } finally {
   await browser.close();
   await server.stop();

@@ -32,6 +32,7 @@ pub fn all_or_nothing(c: Count) -> bool {
 
 /// One object over seeds: its mean rates and its block on every seed, the paper's row beside them.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct ObjectOverSeeds {
     /// The catalog id.
     pub id: String,
@@ -55,6 +56,7 @@ pub struct ObjectOverSeeds {
 
 /// Four counts of how the simulated objects agree with the paper's, each per seed with its mean over seeds.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Agreement {
     /// Objects the paper lists (those the counts are over).
     pub objects: usize,

@@ -15,6 +15,7 @@ use crate::trial::Count;
 
 /// The mean of one quantity over seeds and its 95 % confidence interval.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct MeanInterval {
     /// How many seeds the mean is over.
     pub seeds: usize,
@@ -55,6 +56,7 @@ pub fn t_quantile_975(freedom: usize) -> f64 {
 /// One of the paper's blocks over seeds. An object's block follows from its own counts on each seed (the
 /// paper's rule, [`Block::classify`]), so the block's objects can differ from seed to seed.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct BlockOverSeeds {
     /// The block.
     pub block: Block,
@@ -71,6 +73,7 @@ pub struct BlockOverSeeds {
 
 /// Table 1 over several seeds: the totals' rates and each block's, as means over seeds.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Table1OverSeeds {
     /// The totals' Prior rate ([`Totals::prior_rate`](super::Totals::prior_rate)).
     pub prior_rate: MeanInterval,

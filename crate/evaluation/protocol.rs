@@ -190,6 +190,7 @@ pub fn evaluate_object(object: &ObjectSpec, config: &SessionConfig) -> Result<Ob
 
 /// Column totals over the objects, simulated and (where the paper lists the object) the paper's.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Totals {
     /// The Prior column summed over the objects.
     pub prior: Count,
@@ -213,10 +214,12 @@ pub struct Totals {
 
 /// The simulated Table 1: rows in the paper's block order, then totals.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 pub struct Table1 {
     /// The learner's name ([`Algorithm::name`](crate::bandit::Algorithm::name)).
     pub algorithm: String,
     /// The seed every object's session starts from.
+    #[cfg_attr(target_arch = "wasm32", tsify(type = "number | bigint"))]
     pub seed: u64,
     /// The rows, in block order.
     pub objects: Vec<ObjectResult>,

@@ -8,7 +8,7 @@ use super::scan::Scan;
 use super::{bandit, input};
 use crate::bandit::confidence::MAX_DENSITY_SAMPLES;
 use crate::bandit::{ArmConfidence, Decision, Outcome, Posterior};
-use crate::evaluation::{self, ObjectResult};
+use crate::evaluation::{self, Block, ObjectResult};
 use crate::objects::ObjectSpec;
 use crate::session::{self, CheckRound, PickEvent, SessionConfig};
 use crate::trial::Count;
@@ -187,10 +187,32 @@ pub fn evaluate_object(
 pub struct ProtocolInfo {
     /// Picks at a fixed grasp for the Prior and Marginal columns (the paper's 10).
     pub check_picks: u32,
+    /// The paper's three blocks of Table 1, in its order, each with its heading.
+    pub blocks: Vec<BlockInfo>,
+    /// How far an object's Marginal rate may lie from the paper's to count as agreeing (the agreement counts).
+    pub marginal_tolerance: f64,
 }
 
-/// The Table 1 protocol's constants: `{ check_picks: 10 }`.
+/// One block of Table 1 and the paper's heading of it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, Tsify)]
+pub struct BlockInfo {
+    /// The block, as rows name it.
+    pub block: Block,
+    /// The paper's heading (`Delta >= 2`, ...).
+    pub heading: String,
+}
+
+/// The Table 1 protocol's constants: `{ check_picks: 10, blocks: [{block, heading}, ...], marginal_tolerance: 0.3 }`.
 #[wasm_bindgen(js_name = protocolInfo)]
 pub fn protocol_info() -> Result<Ts<ProtocolInfo>, JsError> {
-    Ok(ProtocolInfo { check_picks: evaluation::CHECK_PICKS }.into_ts()?)
+    let blocks = [Block::NoChange, Block::Improved, Block::LittleChange]
+        .into_iter()
+        .map(|block| BlockInfo { block, heading: block.heading().to_owned() })
+        .collect();
+    Ok(ProtocolInfo {
+        check_picks: evaluation::CHECK_PICKS,
+        blocks,
+        marginal_tolerance: evaluation::MARGINAL_TOLERANCE,
+    }
+    .into_ts()?)
 }

@@ -2,7 +2,7 @@
 // deterministic in its seed.
 import test from "node:test";
 import assert from "node:assert/strict";
-import { cliJson, installPackage, skipWithoutCli } from "./helpers.mjs";
+import { cliJson, firstDifference, installPackage, skipWithoutCli } from "./helpers.mjs";
 
 const { api } = await installPackage();
 
@@ -43,10 +43,31 @@ test("a learning session's Table 1 row is the native CLI's for the same seed", {
   // evaluateObject runs the whole protocol in wasm: scan, 10 Prior picks, training to a decision, 10 Marginal
   // picks; `grasp-bandit table1` runs the same rows natively.
   const native = cliJson(["table1", "--seed", "3", "--objects", "whiteout,ruler", "--json"]);
+  const rows = [];
   for (const row of native.objects) {
     const wasm = api.evaluateObject({ object: row.id, algorithm: "pcb", params: api.paperParams(), seed: 3 });
     assert.deepEqual(wasm, row, row.id);
+    rows.push(wasm);
   }
+  // The table of those rows, as the demo's Table 1 view asks for it (rows in the order they finished): the
+  // CLI's whole document body, block order, totals, block rates and agreement counts.
+  const report = api.table1Report([...rows].reverse(), { algorithm: "pcb", seed: 3 });
+  assert.equal(firstDifference(report, native), null);
+});
+
+test("paperTable1 is the paper's table in its order with each row's catalog object; table1Report refuses bad rows", () => {
+  const paper = api.paperTable1();
+  const ids = api.objectIds();
+  assert.equal(paper.length, ids.length);
+  assert.deepEqual(paper.map((p) => p.id).sort(), [...ids].sort());
+  assert.deepEqual(paper[0], { id: "brush", name: "Brush", block: "no_change", prior: [10, 10], training: [3, 3], marginal: [10, 10] });
+  const blocks = api.protocolInfo().blocks.map((b) => b.block);
+  assert.deepEqual(blocks, ["no_change", "improved", "little_change"]);
+  // The paper's rows come block by block, in the protocol's order of the blocks.
+  const order = paper.map((p) => blocks.indexOf(p.block));
+  assert.deepEqual(order, [...order].sort((a, b) => a - b));
+  assert.throws(() => api.table1Report("rows"), /rows.*an array of evaluateObject\(\) rows/);
+  assert.throws(() => api.table1Report([{ id: "ruler" }]), /rows\[0\]\./);
 });
 
 test("round objects simulate as natively: the packing tape's picks and the gyro bowl's Table 1 row", { skip: skipWithoutCli }, () => {

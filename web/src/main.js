@@ -3,7 +3,7 @@
 // study/, tour/: each folder's control.js) over the one state object (state.js), and the tabs.
 // Nothing here decides anything about grasps or arms: the core does, in the workers.
 
-import { createPool, poolSize } from './pool/pool.js';
+import { createPool, poolSize, wideSize } from './pool/pool.js';
 import { OP } from './pool/protocol.js';
 import { Grid } from './ui/grid.js';
 import { createState, controls } from './state.js';
@@ -15,14 +15,16 @@ import { OracleView } from './truth/view.js';
 import { StudyView } from './study/view.js';
 import { ConfidenceView } from './learn/confidence.js';
 import { TourView } from './tour/view.js';
+import { Table1View } from './table1/view.js';
 import { createLearn } from './learn/control.js';
 import { createTruth } from './truth/control.js';
 import { createStudy } from './study/control.js';
 import { createTour } from './tour/control.js';
+import { createTable1 } from './table1/control.js';
 import { $, queue, debounce } from './ui/dom.js';
 
 const state = createState();
-const pool = createPool(poolSize());
+const pool = createPool(poolSize(), wideSize());
 // Read by the end-to-end tests (tests/e2e/) and scripts/bench-demo.mjs: progress counters, the load timing,
 // the animation's frame rate, the last check's Table 1 row, and the state itself.
 const demo = (window.__demo = { ready: false, picks: 0, sessions: 0, workers: pool.size, state });
@@ -31,6 +33,7 @@ const buttons = {
   pick: $('btn-pick'), run: $('btn-run'), reset: $('btn-reset'), check: $('btn-check'), study: $('btn-study'),
   reveal: $('btn-reveal'), raceStart: $('btn-race-start'), raceStep: $('btn-race-step'), raceRun: $('btn-race-run'),
   compare: $('btn-compare'), tourPlay: $('btn-tour-play'),
+  table1Run: $('btn-t1-run'), table1Stop: $('btn-t1-stop'), table1Csv: $('btn-t1-csv'), table1Json: $('btn-t1-json'),
 };
 
 function setStatus(text, error = false) {
@@ -45,7 +48,7 @@ function setStatus(text, error = false) {
  */
 const app = {
   state, pool, demo, buttons, setStatus, serial: queue(),
-  surfaces: { scene: null, learn: null, oracle: null, study: null, confidence: null, tour: null },
+  surfaces: { scene: null, learn: null, oracle: null, study: null, confidence: null, tour: null, table1: null },
   /** Every control's enabled state and label, from the state: called after every change of it. */
   refresh: () => views.applyControls(buttons, controls(state)),
 };
@@ -53,6 +56,7 @@ app.learn = createLearn(app);
 app.truth = createTruth(app);
 app.study = createStudy(app);
 app.tour = createTour(app);
+app.table1 = createTable1(app);
 
 /** The page cannot start: say why in words, with the command that fixes it (never a silent hang). */
 function failToLoad(message) {
@@ -102,6 +106,7 @@ async function start() {
   surfaces.study = new StudyView();
   surfaces.confidence = new ConfidenceView(grid, labels);
   surfaces.tour = new TourView();
+  surfaces.table1 = new Table1View();
   views.showGrid(document, grid);
   views.showProtocol(document, core.protocol);
   views.showDefaults(document, core.defaults);
@@ -118,6 +123,7 @@ async function start() {
   state.objects = await pool.session(OP.catalog);
   $('object-grid').replaceChildren(...views.objectButtons(state.objects, (o) => app.serial(() => app.learn.chooseObject(o))));
   radioGroup($('object-grid'));
+  app.table1.setup();
   mark('catalog');
   setStatus(`Core ${core.version} ready.`);
   app.refresh();
@@ -163,6 +169,7 @@ export function showView(name) {
   for (const v of document.querySelectorAll('section.view')) v.hidden = v.dataset.view !== name;
   if (name === 'learn') { app.surfaces.scene?.resize(); app.learn.redraw(); } else if (name === 'oracle') app.truth.drawOracle();
   else if (name === 'study') app.study.draw();
+  else if (name === 'table1') app.table1.draw();
   else app.tour.drawList();
 }
 app.showView = showView;
@@ -172,5 +179,6 @@ app.learn.wire();
 app.truth.wire();
 app.study.wire();
 app.tour.wire();
+app.table1.wire();
 window.addEventListener('resize', debounce(() => { app.learn.redraw(); app.study.draw(); app.truth.drawOracle(); }, 100));
 start();

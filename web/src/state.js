@@ -1,7 +1,7 @@
 // The page's state, in one object: what the core has given (version, grid, catalog), the learning session
-// shown, what is running, the oracle maps (the truth), the race, the comparison and the study. Everything on
+// shown, what is running, the oracle maps (the truth), the race, the comparison, the study and Table 1. Everything on
 // the page is drawn from it, and every control's enabled state and label is derived from it by
-// `controls()`. Only the controllers (each view's control.js: learn/, truth/, study/, tour/) change it;
+// `controls()`. Only the controllers (each view's control.js: learn/, truth/, study/, tour/, table1/) change it;
 // the views (each folder's view.js, learn/confidence.js, scene3d/view.js, and the builders of ui/ and
 // learn/cards.js) read what they are given.
 //
@@ -54,8 +54,23 @@ export function createState() {
      * playing, with the line under its buttons.
      */
     tour: { step: null, playing: false, note: '' },
+    /** The Table 1 view's run (table1State), null before the first. */
+    table1: null,
   };
 }
+
+/**
+ * A Table 1 run: `config` (the session config every object's row is run with; `config.object` is each
+ * object's own) over the catalog ids `objects`, in the paper's order. `rows` the finished rows by id
+ * (evaluateObject's), `report` the core's table1Report of them (after every row), `running`, `stopping`
+ * (Stop was pressed: the objects under way finish), the start time and the wall time of each finished row.
+ */
+export function table1State(config, objects) {
+  return { config, objects, rows: {}, report: null, running: true, stopping: false, workers: 0, started_ms: 0, elapsed_ms: 0, error: null };
+}
+
+/** Finished and asked-for objects of Table 1 run `t`. */
+export const table1Progress = (t) => ({ done: Object.keys(t.rows).length, total: t.objects.length });
 
 /** Whether the list of oracle maps `index` ([{object, file}], or null while it has not come) has one of `id`. */
 export const listed = (index, id) => !!index?.some((m) => m.object === id);
@@ -202,5 +217,9 @@ export function controls(state) {
     tourPlay: { disabled: !state.tour.step || state.tour.playing || task !== null, label: state.tour.playing ? 'Playing…' : 'Play this step' },
     check: { disabled: session?.decision?.arm == null || task !== null },
     study: { disabled: !state.core || state.study.running },
+    table1Run: { disabled: !state.core || !!state.table1?.running, label: state.table1?.running ? 'Running…' : 'Run Table 1' },
+    table1Stop: { disabled: !state.table1?.running || state.table1.stopping },
+    table1Csv: { disabled: !state.table1?.report || state.table1.running },
+    table1Json: { disabled: !state.table1?.report || state.table1.running },
   };
 }

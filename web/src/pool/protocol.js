@@ -4,7 +4,7 @@
 // posts {id, progress} first.
 
 export const OP = Object.freeze({
-  /** Loads the wasm core: {version, grid, protocol, oracle, defaults, algorithms, families, gripper}. */
+  /** Loads the wasm core: {version, grid, protocol, paper, oracle, defaults, algorithms, families, gripper}. */
   load: 'load',
   /** The catalog with each object's parts. */
   catalog: 'catalog',
@@ -36,6 +36,10 @@ export const OP = Object.freeze({
   raceStep: 'raceStep',
   /** The oracle bandit comparison {config}, drawn as it goes. */
   compare: 'compare',
+  /** One object's Table 1 row for session config {config} (the core's evaluateObject). */
+  evaluate: 'evaluate',
+  /** The Table 1 of finished rows {rows, config}, with the CLI's summaries (the core's table1Report). */
+  table1Report: 'table1Report',
   /** The simulation study {runs, seed, family}, drawn as it goes. */
   study: 'study',
 });

@@ -21,7 +21,8 @@ export const api = () => wasm;
 
 /**
  * Loads and instantiates the wasm module. Returns what the page shows before any session: the core's
- * version, the grid (see `grid()`), the Table 1 protocol's constants (`protocolInfo()`: {check_picks}), the
+ * version, the grid (see `grid()`), the Table 1 protocol's constants (`protocolInfo()`: {check_picks, blocks
+ * with their headings, marginal_tolerance}), the paper's Table 1 (`paperTable1()`: its rows in its order), the
  * oracle bandit's default config (`defaultOracleBanditConfig()`), the default of every config
  * (`configDefaults()`: the paper's parameters, the study's runs and family, the session's seed...), the
  * algorithms and the study's instance families in words (`algorithms()`, `studyFamilies()`) and the
@@ -43,6 +44,7 @@ export async function load() {
     version: wasm.version(),
     grid: grid(),
     protocol: wasm.protocolInfo(),
+    paper: wasm.paperTable1(),
     oracle: wasm.defaultOracleBanditConfig(),
     defaults: wasm.configDefaults(),
     algorithms: wasm.algorithms(),
@@ -83,6 +85,25 @@ export function catalog() {
     ...o,
     shapes: wasm.objectSpec(o.id).parts,
   }));
+}
+
+// ---------------------------------------------------------------- Table 1
+
+/**
+ * One object's row of Table 1 for session config `config` (the core's `evaluateObject`: scan, 10 Prior picks,
+ * training to a decision, 10 Marginal picks), the row `grasp-bandit table1 --json` gives for the same config.
+ */
+export function evaluateObject(config) {
+  return wasm.evaluateObject(config);
+}
+
+/**
+ * The table of finished rows `rows` (evaluateObject's, one config) with the CLI's summaries
+ * (`table1Report`): the body of `grasp-bandit table1 --json` (rows in block order, totals, `runs`, `over_seeds`
+ * with each block's rates and the agreement counts).
+ */
+export function table1Report(rows, config) {
+  return wasm.table1Report(rows, config);
 }
 
 // ---------------------------------------------------------------- policy, study

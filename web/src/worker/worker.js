@@ -89,6 +89,12 @@ const ops = {
     return s.learning.checkArm(arm, picks, marginal);
   },
 
+  /** One object's Table 1 row for `config` (the core's protocol, as `grasp-bandit table1` runs it). */
+  [OP.evaluate]: ({ config }) => engine.evaluateObject(config),
+
+  /** The Table 1 of `rows` (finished rows of `config`) with the CLI's summaries, from the core. */
+  [OP.table1Report]: ({ rows, config }) => engine.table1Report(rows, config),
+
   /** Whether decided session `key` keeps its first grasp (the core's rule for Table 1's top block). */
   [OP.keepsFirstGrasp]: ({ key }) => session(key).learning.keepsFirstGrasp(),
 
