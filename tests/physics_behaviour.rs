@@ -13,7 +13,7 @@
 //! heavy does, as in Figure 1, which the test keeps as the contrast.
 
 use grasp_bandit::grasp::GraspCell;
-use grasp_bandit::objects::{by_id, ObjectSpec};
+use grasp_bandit::objects::{by_id, ObjectOverride, ObjectSpec};
 use grasp_bandit::scene::PadKind;
 use grasp_bandit::session::perceived_model;
 use grasp_bandit::trial::{pick, FailureReason, TrialRecord, TrialSettings};
@@ -56,8 +56,8 @@ fn successes(records: &[TrialRecord]) -> usize {
 fn ruler_twists_out_near_an_end_only_when_heavier_than_the_catalog_ruler() {
     let centre = successes(&run("ruler", 10, 10, 2));
     let far = successes(&run("ruler", 3, 10, 2)) + successes(&run("ruler", 17, 10, 2));
-    let mut heavy = by_id("ruler").unwrap();
-    heavy.parts.iter_mut().for_each(|p| p.mass_kg *= 3.0);
+    // The demo's "what if" (ObjectOverride): every part's mass times 3, the centre of mass where it was.
+    let heavy = ObjectOverride { mass_factor: 3.0 }.apply(&by_id("ruler").unwrap()).unwrap();
     let s = TrialSettings::default();
     let heavy_centre = successes(&run_spec(&heavy, 10, 10, 2, &s));
     let heavy_far = successes(&run_spec(&heavy, 3, 10, 2, &s)) + successes(&run_spec(&heavy, 17, 10, 2, &s));

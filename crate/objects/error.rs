@@ -11,6 +11,12 @@ pub enum ObjectError {
         /// Every catalog id, in catalog order.
         known: Vec<String>,
     },
+    /// A mass factor outside [`MASS_FACTOR_RANGE`](super::MASS_FACTOR_RANGE) (an [`ObjectOverride`](super::ObjectOverride)).
+    #[error("mass factor {factor} must be from {} to {} (times the catalog's mass)", super::MASS_FACTOR_RANGE.start(), super::MASS_FACTOR_RANGE.end())]
+    MassFactor {
+        /// The factor given.
+        factor: f32,
+    },
     /// An object that fails [`ObjectSpec::validate`](super::ObjectSpec::validate).
     #[error("object `{id}`: {reason}")]
     Invalid {

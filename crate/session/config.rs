@@ -3,6 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::bandit::{Algorithm, Params};
+use crate::objects::ObjectOverride;
 use crate::perception::PerceptionSettings;
 use crate::trial::TrialSettings;
 
@@ -26,6 +27,9 @@ pub struct SessionConfig {
     pub perception: PerceptionSettings,
     /// The simulated robot of every pick.
     pub trial: TrialSettings,
+    /// How the object differs from its catalog entry (a "what if": its mass scaled); the default changes
+    /// nothing.
+    pub object_override: ObjectOverride,
 }
 
 impl Default for SessionConfig {
@@ -37,6 +41,7 @@ impl Default for SessionConfig {
             seed: 0,
             perception: PerceptionSettings::default(),
             trial: TrialSettings::default(),
+            object_override: ObjectOverride::default(),
         }
     }
 }

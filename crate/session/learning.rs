@@ -26,9 +26,11 @@ impl LearningSession {
         Self::with_object(config, object)
     }
 
-    /// As [`LearningSession::new`] for an object that is not (necessarily) in the catalog.
+    /// As [`LearningSession::new`] for an object that is not (necessarily) in the catalog; the session picks
+    /// it as `config.object_override` changes it.
     pub fn with_object(config: SessionConfig, object: ObjectSpec) -> Result<Self, SessionError> {
         config.trial.validate().map_err(TrialError::from)?;
+        let object = config.object_override.apply(&object)?;
         let perception = perceive(&object, &config.perception, derive_seed(config.seed, STREAM_SCAN, 0))?;
         let prior: Vec<f64> = perception.prior.as_arm_slice().iter().map(|&p| f64::from(p)).collect();
         let seed = derive_seed(config.seed, STREAM_BANDIT, 0);

@@ -9,6 +9,7 @@ use crate::bandit::params::PRIOR_RULE;
 use crate::bandit::BanditError;
 use crate::depth::DepthError;
 use crate::evaluation::oracle::{OracleBanditError, MAX_RUNS};
+use crate::objects::{ObjectError, MASS_FACTOR_RANGE};
 use crate::perception::PerceptionError;
 use crate::scan::ScanError;
 use crate::study::StudyError;
@@ -103,6 +104,20 @@ impl RefusesField for PerceptionError {
         match self {
             PerceptionError::Scan(e) => Some(e.refused()?.under("scan")),
             PerceptionError::Depth(e) => Some(e.refused()?.under("parzen")),
+            _ => None,
+        }
+    }
+}
+
+/// Of [`crate::objects::ObjectOverride::validate`]: the mass factor.
+impl RefusesField for ObjectError {
+    fn refused(&self) -> Option<Refused> {
+        match *self {
+            ObjectError::MassFactor { factor } => Some(Refused::field(
+                "mass_factor",
+                factor.into(),
+                format!("must be from {} to {}", MASS_FACTOR_RANGE.start(), MASS_FACTOR_RANGE.end()),
+            )),
             _ => None,
         }
     }

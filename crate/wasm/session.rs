@@ -24,6 +24,7 @@ fn session_config(value: &JsValue) -> Result<(SessionConfig, ObjectSpec), JsErro
     given.field("params").check(config.params.validate())?;
     given.field("perception").check(config.perception.validate())?;
     given.field("trial").check(config.trial.validate())?;
+    given.field("object_override").check(config.object_override.validate())?;
     let object = input::object("config.object", &JsValue::from_str(&config.object))?;
     Ok((config, object))
 }

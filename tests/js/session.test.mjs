@@ -86,3 +86,26 @@ test("round objects simulate as natively: the packing tape's picks and the gyro 
     assert.deepEqual(api.evaluateObject({ object: row.id, algorithm: "pcb", params: api.paperParams(), seed: 1 }), row, row.id);
   }
 });
+
+test("object_override scales the object's mass: the far grasp of a heavier ruler twists out; factors out of range are refused", () => {
+  // The ruler lies along x, the fingers close across it at orientation 2; cell (3, 10) is 7 cm from its
+  // centre (tests/physics_behaviour.rs: held 40/40 there at the catalog's 34 g, 0/40 at three times that).
+  const far = api.graspToArm(3, 10, 2);
+  const held = (override) => {
+    const session = new api.LearningSession({ object: "ruler", seed: 2, ...(override && { object_override: override }) });
+    try {
+      return session.checkArm(far, 10)[0];
+    } finally {
+      session.free();
+    }
+  };
+  const catalog = held(undefined);
+  assert.equal(held({ mass_factor: 1 }), catalog, "a factor of 1 changes nothing");
+  const heavy = held({ mass_factor: 3 });
+  assert.ok(catalog >= 8 && heavy <= 3, `7 cm off the centre: ${catalog}/10 at 34 g, ${heavy}/10 at three times`);
+  for (const bad of [5, 0.1, -1]) {
+    assert.throws(() => new api.LearningSession({ object: "ruler", object_override: { mass_factor: bad } }),
+      new RegExp(`config\\.object_override\\.mass_factor must be from 0\\.25 to 4, got ${bad}`));
+  }
+  assert.throws(() => api.evaluateObject({ object: "ruler", object_override: { mass: 2 } }), /object_override/);
+});
