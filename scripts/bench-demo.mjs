@@ -9,7 +9,7 @@
 //   --seed   the session seed set in both versions before the runs (their defaults may differ)
 // The time to interactive is the page's own mark (window.__demo.ttiFromNavigation_ms: the wasm core loaded, the
 // catalog drawn and the first object scanned, from navigation start); the tests do not time it.
-// With --table1: the Table 1 view's time for all 30 objects in this checkout's page (from the click on "Run
+// With --table1: the page's time to interactive, then the Table 1 view's time for all 30 objects in this checkout's page (from the click on "Run
 // Table 1" to the last row, with the number of workers it ran on), and `grasp-bandit table1 --seed N` natively
 // (the CLI given, default target/release/grasp-bandit, all cores) in the same run, and their ratio; the rows of
 // both are compared.
@@ -129,6 +129,7 @@ async function benchTable1() {
     const cores = opt.cores ? Number(opt.cores) : undefined;
     const { context, page, loadError } = await openDemo(browser, server.page, { cores });
     if (loadError) throw new Error(loadError);
+    const tti = await page.evaluate(() => window.__demo.ttiFromNavigation_ms);
     await page.click('#tab-table1');
     await page.fill('#t1-seed', seed);
     await page.dispatchEvent('#t1-seed', 'change');
@@ -140,7 +141,7 @@ async function benchTable1() {
     const report = await page.evaluate(() => window.__demo.state.table1.report);
     const same = JSON.stringify(report.objects) === JSON.stringify(native.objects);
     await context.close();
-    console.log(`Table 1, seed ${seed}, ${done} objects:`);
+    console.log(`Table 1, seed ${seed}, ${done} objects (the page interactive ${(tti / 1000).toFixed(2)} s after navigation start):`);
     console.log(`  the page's Table 1 view: ${(ms / 1000).toFixed(1)} s (${(wall / 1000).toFixed(1)} s click to last row) on ${workers} workers`);
     console.log(`  grasp-bandit table1 --seed ${seed} natively: ${(nativeMs / 1000).toFixed(1)} s`);
     console.log(`  ratio page / native: x${(ms / nativeMs).toFixed(2)}; rows ${same ? 'identical' : 'DIFFER'}`);

@@ -1,5 +1,5 @@
 // The screenshots of web/README.md, made from the page itself: the posterior panel after a few picks of the
-// ruler, one step of the tour (the ruler's, played), and the Table 1 view run over every object at seed 1
+// ruler, one step of the tour (the ruler's, played), the what-if panel (the ruler three times as heavy), and the Table 1 view run over every object at seed 1
 // (minutes on two cores; --table1-objects a,b,c runs only those). Usage: node scripts/screenshots.mjs [--out DIR]
 // (default web/screenshots/). Needs pkg/ (scripts/build-pkg.sh) and `npm ci` in web/; drives Debian's
 // /usr/bin/chromium through playwright-core (tests/e2e/server.mjs).
@@ -7,6 +7,7 @@
 import { mkdirSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { parseArgs } from 'node:util';
+import { pathToFileURL } from 'node:url';
 import { startServer, launchBrowser, openDemo, ROOT } from '../tests/e2e/server.mjs';
 
 const { values: opt } = parseArgs({ options: { out: { type: 'string', default: join(ROOT, 'web', 'screenshots') }, 'table1-objects': { type: 'string' } } });
@@ -46,6 +47,17 @@ try {
     await page.screenshot({ path: join(out, 'tour-step.png'), clip: { x: 0, y: 0, width: 1400, height: 1000 } });
     await context.close();
   }
+  // The what-if panel: the ruler three times as heavy (the tour's what-if step), its batch at a grasp 7 cm from
+  // the middle (cell 3, 10 across the ruler, the cell of physics_behaviour.rs), opened from its address.
+  {
+    const core = await import(pathToFileURL(join(ROOT, 'pkg', 'node.mjs')).href);
+    const arm = core.graspToArm(3, 10, 2);
+    const { page, context, loadError } = await openDemo(browser, `${server.page}#what-if?object=ruler&seed=2&arm=${arm}&mass_factor=3`, { viewport: { width: 1400, height: 1400 } });
+    if (loadError) fail(loadError);
+    await page.waitForFunction(() => window.__demo.whatIf && !window.__demo.whatIf.batch.running, null, { timeout: 240000 });
+    await page.locator('aside.controls').first().screenshot({ path: join(out, 'whatif-panel.png') });
+    await context.close();
+  }
   // The Table 1 view, run to its end at seed 1.
   {
     const { page, context, loadError } = await openDemo(browser, server.page, { viewport: { width: 1400, height: 1000 } });
@@ -65,7 +77,7 @@ try {
     await page.screenshot({ path: join(out, 'table1-view.png'), fullPage: true });
     await context.close();
   }
-  console.log(`screenshots in ${out}: arm-states.png, posterior-panel.png, tour-step.png, table1-view.png`);
+  console.log(`screenshots in ${out}: arm-states.png, posterior-panel.png, tour-step.png, whatif-panel.png, table1-view.png`);
 } finally {
   await browser.close();
   await server.stop();

@@ -26,7 +26,7 @@ pub mod visibility;
 pub use catalog::{by_id, catalog, ids, summaries};
 pub use error::ObjectError;
 pub use material::Material;
-pub use overrides::{ObjectOverride, MASS_FACTOR_RANGE};
+pub use overrides::{ObjectOverride, MASS_FACTOR_MEANING, MASS_FACTOR_RANGE};
 pub use part::{Part, PartShape};
 pub use shapes::ObjectShapes;
 pub use spec::ObjectSpec;

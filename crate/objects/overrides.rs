@@ -14,6 +14,11 @@ use super::{ObjectError, ObjectSpec};
 /// far lighter or heavier object is a simulation nobody has looked at.
 pub const MASS_FACTOR_RANGE: RangeInclusive<f32> = 0.25..=4.0;
 
+/// The mass factor in one line, as the demo's "what if" panel and the JS table (`objectOverrideTable()`)
+/// describe it.
+pub const MASS_FACTOR_MEANING: &str =
+    "every part's mass times this factor; the centre of mass, the shapes and the frictions stay the catalog's";
+
 /// How an object differs from its catalog entry. The default changes nothing.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]

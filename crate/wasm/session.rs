@@ -183,6 +183,9 @@ pub fn evaluate_object(
     Ok(evaluation::evaluate_object(&object, &config)?.into_ts()?)
 }
 
+/// Picks of the demo's "what if" batch ([`ProtocolInfo::what_if_picks`]).
+const WHAT_IF_PICKS: u32 = 2 * evaluation::CHECK_PICKS;
+
 /// Constants of the Table 1 protocol, so JS never writes them down.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, Tsify)]
 pub struct ProtocolInfo {
@@ -192,6 +195,10 @@ pub struct ProtocolInfo {
     pub blocks: Vec<BlockInfo>,
     /// How far an object's Marginal rate may lie from the paper's to count as agreeing (the agreement counts).
     pub marginal_tolerance: f64,
+    /// Picks of the demo's "what if" batch at one arm, under the paper's settings and under the changed
+    /// ones: twice a check round, so that a rate's 95 % interval is about ±0.2 wide, and short enough (a
+    /// few seconds a batch on one core) to follow every change of a setting.
+    pub what_if_picks: u32,
 }
 
 /// One block of Table 1 and the paper's heading of it.
@@ -203,7 +210,8 @@ pub struct BlockInfo {
     pub heading: String,
 }
 
-/// The Table 1 protocol's constants: `{ check_picks: 10, blocks: [{block, heading}, ...], marginal_tolerance: 0.3 }`.
+/// The Table 1 protocol's constants: `{ check_picks: 10, blocks: [{block, heading}, ...], marginal_tolerance: 0.3,
+/// what_if_picks: 20 }`.
 #[wasm_bindgen(js_name = protocolInfo)]
 pub fn protocol_info() -> Result<Ts<ProtocolInfo>, JsError> {
     let blocks = [Block::NoChange, Block::Improved, Block::LittleChange]
@@ -214,6 +222,7 @@ pub fn protocol_info() -> Result<Ts<ProtocolInfo>, JsError> {
         check_picks: evaluation::CHECK_PICKS,
         blocks,
         marginal_tolerance: evaluation::MARGINAL_TOLERANCE,
+        what_if_picks: WHAT_IF_PICKS,
     }
     .into_ts()?)
 }

@@ -4,7 +4,8 @@ use super::input;
 use crate::grasp::GraspCell;
 use crate::objects::ObjectSpec;
 use crate::session::perceived_height_m;
-use crate::trial::{self, PickReport, TrialRecord, TrialSettings};
+use crate::trial::{self, Count, PickReport, TrialRecord, TrialSettings};
+use serde::{Deserialize, Serialize};
 use tsify::{Ts, Tsify};
 use wasm_bindgen::prelude::*;
 
@@ -44,4 +45,37 @@ pub fn pick_many(
     let trials = input::whole("trials", &trials)?;
     let report = trial::pick_many(&object, grasp, height_m, &TrialSettings::default(), seed, trials)?;
     Ok(report.into_ts()?)
+}
+
+/// A success rate with its 95 % interval.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, Tsify)]
+pub struct RateInterval {
+    /// Successes over picks (0 for no picks).
+    pub rate: f64,
+    /// The Wilson score interval's lower end.
+    pub low: f64,
+    /// Its upper end.
+    pub high: f64,
+}
+
+/// The success rate of `successes` out of `picks` (a `checkArm` count, a Table 1 column) with its 95 %
+/// Wilson score interval (`{rate: 0, low: 0, high: 1}` for no picks).
+#[wasm_bindgen(js_name = rateInterval)]
+pub fn rate_interval(
+    #[wasm_bindgen(unchecked_param_type = "number")] successes: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "number")] picks: JsValue,
+) -> Result<Ts<RateInterval>, JsError> {
+    // `whole` caps at u32::MAX.
+    let whole = |name: &str, v: &JsValue| input::whole(name, v).map(|n| u32::try_from(n).unwrap_or(u32::MAX));
+    let count = Count { successes: whole("successes", &successes)?, picks: whole("picks", &picks)? };
+    if count.successes > count.picks {
+        return Err(input::InputError::Invalid {
+            name: "successes".into(),
+            expected: format!("a whole number from 0 to picks ({})", count.picks),
+            got: count.successes.to_string(),
+        }
+        .into());
+    }
+    let (low, high) = count.wilson_95();
+    Ok(RateInterval { rate: count.rate(), low, high }.into_ts()?)
 }

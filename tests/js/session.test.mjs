@@ -109,3 +109,20 @@ test("object_override scales the object's mass: the far grasp of a heavier ruler
   }
   assert.throws(() => api.evaluateObject({ object: "ruler", object_override: { mass: 2 } }), /object_override/);
 });
+
+test("the what-if's facts: objectOverrideTable, protocolInfo's what_if_picks, rateInterval's Wilson interval", () => {
+  const [row, ...more] = api.objectOverrideTable();
+  assert.equal(more.length, 0);
+  assert.deepEqual({ ...row, meaning: typeof row.meaning }, { name: "mass_factor", unit: "", default: 1, lo: 0.25, hi: 4, meaning: "string" });
+  assert.equal(row.default, api.configDefaults().session.object_override.mass_factor);
+  assert.equal(api.protocolInfo().what_if_picks, 2 * api.protocolInfo().check_picks);
+  // Wilson's 95 % interval, by its formula (z = 1.96): 10 of 20 is [0.2993, 0.7007], 0 of 20 [0, 0.1611].
+  const close = (a, b) => Math.abs(a - b) < 1e-4;
+  const half = api.rateInterval(10, 20);
+  assert.ok(half.rate === 0.5 && close(half.low, 0.2993) && close(half.high, 0.7007), JSON.stringify(half));
+  const none = api.rateInterval(0, 20);
+  assert.ok(none.low === 0 && close(none.high, 0.1611), JSON.stringify(none));
+  assert.deepEqual(api.rateInterval(0, 0), { rate: 0, low: 0, high: 1 });
+  assert.throws(() => api.rateInterval(21, 20), /successes must be a whole number from 0 to picks \(20\), got 21/);
+  assert.throws(() => api.rateInterval("1", 20), /successes must be a whole number >= 0, got "1"/);
+});

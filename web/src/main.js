@@ -1,6 +1,6 @@
 // The page's start-up: the worker pool, the 3D view and the views drawn from the core's grid, the controls
-// filled from the core (defaults, algorithms, families), the controllers of the views (learn/, truth/,
-// study/, tour/: each folder's control.js) over the one state object (state.js), and the tabs.
+// filled from the core (defaults, algorithms, families, the what-if's settings), the controllers of the views
+// (learn/, truth/, study/, tour/, table1/, whatif/: each folder's control.js) over the one state object (state.js), and the tabs.
 // Nothing here decides anything about grasps or arms: the core does, in the workers.
 
 import { createPool, poolSize, wideSize } from './pool/pool.js';
@@ -16,11 +16,13 @@ import { StudyView } from './study/view.js';
 import { ConfidenceView } from './learn/confidence.js';
 import { TourView } from './tour/view.js';
 import { Table1View } from './table1/view.js';
+import { WhatIfView } from './whatif/view.js';
 import { createLearn } from './learn/control.js';
 import { createTruth } from './truth/control.js';
 import { createStudy } from './study/control.js';
 import { createTour } from './tour/control.js';
 import { createTable1 } from './table1/control.js';
+import { createWhatIf } from './whatif/control.js';
 import { $, queue, debounce } from './ui/dom.js';
 
 const state = createState();
@@ -33,6 +35,7 @@ const buttons = {
   pick: $('btn-pick'), run: $('btn-run'), reset: $('btn-reset'), check: $('btn-check'), study: $('btn-study'),
   reveal: $('btn-reveal'), raceStart: $('btn-race-start'), raceStep: $('btn-race-step'), raceRun: $('btn-race-run'),
   compare: $('btn-compare'), tourPlay: $('btn-tour-play'),
+  whatIfCompare: $('btn-whatif-compare'), whatIfReset: $('btn-whatif-reset'),
   table1Run: $('btn-t1-run'), table1Stop: $('btn-t1-stop'), table1Csv: $('btn-t1-csv'), table1Json: $('btn-t1-json'),
 };
 
@@ -48,7 +51,7 @@ function setStatus(text, error = false) {
  */
 const app = {
   state, pool, demo, buttons, setStatus, serial: queue(),
-  surfaces: { scene: null, learn: null, oracle: null, study: null, confidence: null, tour: null, table1: null },
+  surfaces: { scene: null, learn: null, oracle: null, study: null, confidence: null, tour: null, table1: null, whatif: null },
   /** Every control's enabled state and label, from the state: called after every change of it. */
   refresh: () => views.applyControls(buttons, controls(state)),
 };
@@ -57,6 +60,7 @@ app.truth = createTruth(app);
 app.study = createStudy(app);
 app.tour = createTour(app);
 app.table1 = createTable1(app);
+app.whatIf = createWhatIf(app);
 
 /** The page cannot start: say why in words, with the command that fixes it (never a silent hang). */
 function failToLoad(message) {
@@ -107,6 +111,7 @@ async function start() {
   surfaces.confidence = new ConfidenceView(grid, labels);
   surfaces.tour = new TourView();
   surfaces.table1 = new Table1View();
+  surfaces.whatif = new WhatIfView();
   views.showGrid(document, grid);
   views.showProtocol(document, core.protocol);
   views.showDefaults(document, core.defaults);
@@ -124,12 +129,16 @@ async function start() {
   $('object-grid').replaceChildren(...views.objectButtons(state.objects, (o) => app.serial(() => app.learn.chooseObject(o))));
   radioGroup($('object-grid'));
   app.table1.setup();
+  app.whatIf.setup();
   mark('catalog');
   setStatus(`Core ${core.version} ready.`);
   app.refresh();
   // The list of oracle maps is fetched while the first object is scanned.
   const maps = app.truth.loadMapIndex();
-  const first = state.objects.find((o) => o.id === core.defaults.session.object) || state.objects[0];
+  // A what-if address (`#what-if?object=...&mass_factor=3`) sets the first session's object, seed and settings.
+  const whatIf = app.whatIf.fromAddress();
+  const named = state.objects.find((o) => o.id === (whatIf?.object ?? core.defaults.session.object));
+  const first = named || state.objects[0];
   await app.serial(() => app.learn.chooseObject(first));
   await maps;
   mark('firstScan');
@@ -138,6 +147,11 @@ async function start() {
   demo.ready = true;
   document.body.dataset.ready = '1';
   app.tour.followAddress();
+  // The what-if's batch once the page is interactive (choosing the object forgot the address's arm).
+  if (whatIf) {
+    state.whatIf.arm = Number.isInteger(whatIf.arm) ? whatIf.arm : null;
+    app.serial(() => app.whatIf.compare());
+  }
 }
 
 /** The controls at the core's defaults: algorithms, parameters, seeds, the study's and the comparison's. */
@@ -169,7 +183,7 @@ export function showView(name) {
   for (const v of document.querySelectorAll('section.view')) v.hidden = v.dataset.view !== name;
   if (name === 'learn') { app.surfaces.scene?.resize(); app.learn.redraw(); } else if (name === 'oracle') app.truth.drawOracle();
   else if (name === 'study') app.study.draw();
-  else if (name === 'table1') app.table1.draw();
+  else if (name === 'table1') app.table1.shown();
   else app.tour.drawList();
 }
 app.showView = showView;
@@ -180,5 +194,6 @@ app.truth.wire();
 app.study.wire();
 app.tour.wire();
 app.table1.wire();
+app.whatIf.wire();
 window.addEventListener('resize', debounce(() => { app.learn.redraw(); app.study.draw(); app.truth.drawOracle(); }, 100));
 start();

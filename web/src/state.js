@@ -1,7 +1,8 @@
 // The page's state, in one object: what the core has given (version, grid, catalog), the learning session
-// shown, what is running, the oracle maps (the truth), the race, the comparison, the study and Table 1. Everything on
+// shown, what is running, the oracle maps (the truth), the race, the comparison, the study, Table 1 and the
+// "what if" settings. Everything on
 // the page is drawn from it, and every control's enabled state and label is derived from it by
-// `controls()`. Only the controllers (each view's control.js: learn/, truth/, study/, tour/, table1/) change it;
+// `controls()`. Only the controllers (each view's control.js: learn/, truth/, study/, tour/, table1/, whatif/) change it;
 // the views (each folder's view.js, learn/confidence.js, scene3d/view.js, and the builders of ui/ and
 // learn/cards.js) read what they are given.
 //
@@ -12,7 +13,8 @@ export function createState() {
   return {
     /**
      * The core once loaded: {version, grid: Grid, protocol: {check_picks}, oracle (the oracle bandit's
-     * default config), defaults (configDefaults()), algorithms, families, gripper} (worker/engine.js `load`).
+     * default config), defaults (configDefaults()), algorithms, families, gripper, settings (trialSettingsTable()), overrides
+     * (objectOverrideTable())} (worker/engine.js `load`).
      */
     core: null,
     /** Why the page cannot start (a sentence with the command that fixes it), once it knows. */
@@ -56,6 +58,13 @@ export function createState() {
     tour: { step: null, playing: false, note: '' },
     /** The Table 1 view's run (table1State), null before the first. */
     table1: null,
+    /**
+     * The "what if" panel: `values` the changed settings by their row name in the core's tables
+     * (`grip_force_n`, `pad_friction_range[1]`, `mass_factor`; a setting at the paper's value is not kept),
+     * which the learning session, its check and Table 1 run with; `arm` the arm under study kept across a
+     * restart; `batch` the last batch at it (whatif/view.js `batch`).
+     */
+    whatIf: { values: {}, arm: null, batch: null },
   };
 }
 
@@ -217,6 +226,8 @@ export function controls(state) {
     tourPlay: { disabled: !state.tour.step || state.tour.playing || task !== null, label: state.tour.playing ? 'Playing…' : 'Play this step' },
     check: { disabled: session?.decision?.arm == null || task !== null },
     study: { disabled: !state.core || state.study.running },
+    whatIfCompare: { disabled: !session || task === 'scan' || !!state.whatIf.batch?.running },
+    whatIfReset: { disabled: !Object.keys(state.whatIf.values).length || task !== null },
     table1Run: { disabled: !state.core || !!state.table1?.running, label: state.table1?.running ? 'Running…' : 'Run Table 1' },
     table1Stop: { disabled: !state.table1?.running || state.table1.stopping },
     table1Csv: { disabled: !state.table1?.report || state.table1.running },

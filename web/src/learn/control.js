@@ -9,7 +9,7 @@ import { policyRows } from './cards.js';
 import { priorVsMarginal, checkRounds } from './check.js';
 import { $, onNextFrame, onPointer } from '../ui/dom.js';
 
-/** The controller over `app` ({state, pool, demo, surfaces, refresh, setStatus, serial, truth}). */
+/** The controller over `app` ({state, pool, demo, surfaces, refresh, setStatus, serial, truth, whatIf}). */
 export function createLearn(app) {
   const { state, pool, demo, surfaces, refresh, setStatus, serial } = app;
   const session = pool.session;
@@ -18,8 +18,13 @@ export function createLearn(app) {
     const num = (id) => Number($(id).value);
     return { k: num('p-k'), accept: num('p-accept'), reject: num('p-reject'), epsilon: num('p-epsilon'), max_tries: num('p-max') };
   };
-  /** The core's SessionConfig for the chosen object and the controls' values. */
-  const sessionConfig = () => ({ object: state.object.id, algorithm: $('algorithm').value, params: params(), seed: Number($('seed').value) });
+  /**
+   * The core's SessionConfig for the chosen object and the controls' values, with the "what if" panel's
+   * changed trial settings and object override (whatif/: only what is changed, the core's defaults for the rest).
+   */
+  const sessionConfig = () => ({
+    object: state.object.id, algorithm: $('algorithm').value, params: params(), seed: Number($('seed').value), ...app.whatIf.patch(),
+  });
 
   /**
    * Runs `fn` as the session's task `name` (state.task; the controls follow). A failure is said in the
@@ -39,6 +44,8 @@ export function createLearn(app) {
   }
 
   async function chooseObject(o) {
+    // The arm under study of the "what if" panel is an arm of the object it was studied on.
+    if (state.object?.id !== o.id) state.whatIf.arm = null;
     state.object = o;
     views.markChosen($('object-grid'), o.id);
     $('object-info').textContent = views.objectSummary(o);

@@ -24,6 +24,11 @@ export const OP = Object.freeze({
   armConfidence: 'armConfidence',
   /** Check picks {config, arm, picks, marginal} (Table 1's Prior or Marginal round). */
   checkArm: 'checkArm',
+  /**
+   * The what-if batch {config, arm, picks}: the check's Prior-round picks at `arm` for `config`, with the core's
+   * 95 % interval of the rate: {arm, successes, picks, interval: {rate, low, high}}.
+   */
+  rateBatch: 'rateBatch',
   /** Whether decided session {key} keeps its first grasp (Table 1's top block). */
   keepsFirstGrasp: 'keepsFirstGrasp',
   /** The oracle maps there are. */

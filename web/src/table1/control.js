@@ -8,24 +8,30 @@
 import { OP } from '../pool/protocol.js';
 import { table1State, table1Progress } from '../state.js';
 import { table1Document, table1Csv, table1Command } from './export.js';
+import { describeChanges } from '../whatif/settings.js';
 import { $ } from '../ui/dom.js';
 
-/** The controller over `app` ({state, pool, demo, surfaces, refresh}). */
+/** The controller over `app` ({state, pool, demo, surfaces, refresh, whatIf}). */
 export function createTable1(app) {
   const { state, pool, demo, surfaces, refresh } = app;
   const draw = () => surfaces.table1?.draw(state.table1, state.core);
 
-  /** The session config the view's fields ask for (the core's defaults for everything they leave out). */
+  /**
+   * The session config the view's fields ask for (the core's defaults for everything they leave out), with
+   * the "what if" panel's changed settings when there are (whatif/; the view marks them).
+   */
   const config = () => ({
     algorithm: $('t1-algorithm').value,
     params: state.core.defaults.session.params,
     seed: Number($('t1-seed').value),
+    ...app.whatIf.patch(),
   });
 
   async function run() {
     if (state.table1?.running) return;
     const objects = surfaces.table1.chosenObjects();
     const t = (state.table1 = table1State(config(), objects));
+    t.whatIf = describeChanges(state.whatIf.values, [...state.core.overrides, ...state.core.settings]);
     if (!objects.length) {
       t.running = false;
       t.error = 'Choose at least one object.';
@@ -88,14 +94,20 @@ export function createTable1(app) {
     b.table1Json.addEventListener('click', () =>
       download(fileName('json'), 'application/json', `${JSON.stringify(table1Document(state.table1, state.core, state.objects), null, 2)}\n`));
     b.table1Csv.addEventListener('click', () => download(fileName('csv'), 'text/csv', table1Csv(state.table1.report)));
-    for (const id of ['t1-algorithm', 't1-seed']) $(id).addEventListener('change', () => surfaces.table1.showCommand(table1Command(config(), surfaces.table1.chosenObjects(), state.objects)));
+    for (const id of ['t1-algorithm', 't1-seed']) $(id).addEventListener('change', showCommand);
   }
+
+  /** The command line for the fields and the what-if as they are now (shown when the view is). */
+  const showCommand = () => surfaces.table1.showCommand(table1Command(config(), surfaces.table1.chosenObjects(), state.objects));
 
   /** The view's fields at the core's defaults, once the core and the catalog have loaded. */
   function setup() {
-    surfaces.table1.setup(state.core, state.objects, () => surfaces.table1.showCommand(table1Command(config(), surfaces.table1.chosenObjects(), state.objects)));
-    surfaces.table1.showCommand(table1Command(config(), surfaces.table1.chosenObjects(), state.objects));
+    surfaces.table1.setup(state.core, state.objects, showCommand);
+    showCommand();
   }
 
-  return { wire, setup, run, stop, draw, config };
+  /** The view shown: its table and the command for the present fields and what-if. */
+  const shown = () => { showCommand(); draw(); };
+
+  return { wire, setup, run, stop, draw, shown, config };
 }

@@ -10,11 +10,17 @@ function objectsArgument(chosen, catalog) {
 
 /** The arguments of the `grasp-bandit` command that runs Table 1 for `config` over `chosen` (catalog ids). */
 export function table1Arguments(config, chosen, catalog) {
-  return ['table1', '--seed', String(config.seed), '--algorithm', config.algorithm, ...objectsArgument(chosen, catalog), '--json'];
+  const trial = config.trial ? ['--trial', JSON.stringify(config.trial)] : [];
+  return ['table1', '--seed', String(config.seed), '--algorithm', config.algorithm, ...objectsArgument(chosen, catalog), ...trial, '--json'];
 }
 
-/** That command as one line. */
-export const table1Command = (config, chosen, catalog) => `grasp-bandit ${table1Arguments(config, chosen, catalog).join(' ')}`;
+/** An argument as a POSIX shell reads it back: in single quotes unless it is plain. */
+const quoted = (a) => (/^[\w.,:=/-]+$/.test(a) ? a : `'${a.replaceAll("'", "'\\''")}'`);
+
+/** That command as one line, with a note when the what-if changed what no option of it can. */
+export const table1Command = (config, chosen, catalog) =>
+  `grasp-bandit ${table1Arguments(config, chosen, catalog).map(quoted).join(' ')}` +
+  (config.object_override ? ' (the object\'s mass factor has no command-line option: the command runs the catalog\'s objects)' : '');
 
 /**
  * The JSON document of Table 1 run `t` (state.js table1State) in the CLI's shape (docs/cli.md, `table1`):
@@ -31,7 +37,11 @@ export function table1Document(t, core, catalog) {
       arguments: table1Arguments(config, t.objects, catalog),
       seeds: [config.seed],
       params: config.params,
-      settings: { algorithm: config.algorithm, objects: t.objects, trial: config.trial ?? core.defaults.session.trial },
+      settings: {
+        algorithm: config.algorithm, objects: t.objects, trial: { ...core.defaults.session.trial, ...config.trial },
+        // Not a setting of the command line: present only when the what-if changed the objects.
+        ...(config.object_override ? { object_override: config.object_override } : {}),
+      },
     },
     ...t.report,
   };

@@ -27,7 +27,7 @@ export class Table1View {
     this.el = {
       algorithm: $('t1-algorithm'), seed: $('t1-seed'), objects: $('t1-objects'), count: $('t1-objects-count'),
       progress: $('t1-progress'), status: $('t1-status'), command: $('t1-command'), body: $('t1-table').querySelector('tbody'),
-      blocks: $('t1-blocks').querySelector('tbody'), agreement: $('t1-agreement'), view: $('view-table1'),
+      blocks: $('t1-blocks').querySelector('tbody'), agreement: $('t1-agreement'), view: $('view-table1'), whatIf: $('t1-whatif'),
     };
   }
 
@@ -73,7 +73,7 @@ export class Table1View {
   /** The progress bar and the line under it: rows done, the time so far and the time left. */
   status(t) {
     const { el } = this;
-    if (!t) { el.progress.value = 0; el.status.textContent = ''; return; }
+    if (!t) { el.progress.value = 0; el.status.textContent = ''; el.whatIf.textContent = ''; return; }
     const { done, total } = table1Progress(t);
     el.progress.value = total ? done / total : 0;
     el.progress.setAttribute('aria-valuetext', `${done} of ${total} objects`);
@@ -83,6 +83,7 @@ export class Table1View {
       (t.running ? `${done} of ${total} objects in ${clock(t.elapsed_ms)}` +
         (t.stopping ? '; stopping once the objects under way finish…' : left != null ? `, about ${clock(left)} left` : '; the first rows take a few seconds…') :
         `${done} of ${total} objects in ${clock(t.elapsed_ms)}${workers}${done < total ? ' (stopped)' : ''}.`);
+    el.whatIf.textContent = t.whatIf ? `With the "what if" settings of the learning view, not the paper's: ${t.whatIf}.` : '';
     el.view.dataset.table1Done = !t.running && done ? String(done) : '';
   }
 

@@ -1,13 +1,14 @@
 // The tour's controller: a step is opened from its address (`#tour/ruler`), sets the learning view's
 // object, algorithm, seed and parameters to the step's, and plays its scripted picks there; the step's bar
 // says what the paper reports and what the simulator does, and after the run whether it still gives what
-// the step says it gives (steps.js holds the steps).
+// the step says it gives (steps.js holds the steps). A what-if step sets the "what if" panel's settings too and,
+// after its picks, runs the panel's batch at its arm.
 
 import { STEPS, stepAt } from './steps.js';
 import { training } from '../state.js';
 import { $ } from '../ui/dom.js';
 
-/** The controller over `app` ({state, surfaces, refresh, serial, learn, showView}). */
+/** The controller over `app` ({state, surfaces, refresh, serial, learn, whatIf, showView}). */
 export function createTour(app) {
   const { state, surfaces, refresh, serial } = app;
   const tour = state.tour;
@@ -35,6 +36,8 @@ export function createTour(app) {
       $('algorithm').value = step.algorithm ?? d.algorithm;
       for (const el of document.querySelectorAll('#params-box [data-default]')) el.value = String(d.params[el.dataset.default]);
       $('seed').value = String(step.seed);
+      // A what-if step changes the settings it names; every other step runs on the paper's.
+      app.whatIf.set(step.whatIf?.values ?? {});
       await app.learn.chooseObject(state.objects.find((o) => o.id === step.object));
     });
     tour.note = `Ready: press "Play this step" to run ${step.picks === 'decision' ? 'the picks until the algorithm decides' : `${step.picks} picks`}.`;
@@ -45,7 +48,15 @@ export function createTour(app) {
   /** Whether the page's session is the step's, before any pick (the reader may have changed something since). */
   const fresh = (step, s) => s && !s.log.length && s.config.object === step.object && s.config.seed === step.seed &&
     s.config.algorithm === (step.algorithm ?? state.core.defaults.session.algorithm) &&
-    Object.entries(state.core.defaults.session.params).every(([k, v]) => s.config.params[k] === v);
+    Object.entries(state.core.defaults.session.params).every(([k, v]) => s.config.params[k] === v) &&
+    sameWhatIf(step, s);
+
+  /** Whether session `s` runs with step `step`'s what-if (none for the steps on the paper's settings). */
+  function sameWhatIf(step, s) {
+    const p = app.whatIf.patch();
+    return JSON.stringify(state.whatIf.values) === JSON.stringify(step.whatIf?.values ?? {}) &&
+      JSON.stringify([s.config.trial, s.config.object_override]) === JSON.stringify([p.trial, p.object_override]);
+  }
 
   /** Plays the step's scripted picks (set up afresh first if need be), then says whether they gave what the step says. */
   async function play() {
@@ -58,6 +69,11 @@ export function createTour(app) {
     refresh();
     if (step.picks === 'decision') await serial(() => app.learn.runToDecision());
     else for (let i = 0; i < step.picks && !state.session?.decision; i++) await serial(() => app.learn.pickOnce());
+    // A what-if step's second run: the batch at its arm, the paper's settings beside the step's.
+    if (step.whatIf && state.session) {
+      const [ix, iy, orientation] = step.whatIf.cell;
+      await serial(() => app.whatIf.compare(state.core.grid.arm(ix, iy, orientation)));
+    }
     tour.playing = false;
     tour.note = verdict(step, state.session);
     app.demo.tourPlayed = (app.demo.tourPlayed ?? 0) + 1;
@@ -71,9 +87,15 @@ export function createTour(app) {
     const { picks, successes } = training(s);
     const got = s.decision ? `${s.decision.kind} arm ${s.decision.arm} after ${picks} picks (${successes} successes)` : `${picks} picks, ${successes} successes, no decision yet`;
     const e = step.expect;
-    const same = (!e.decision || e.decision === s.decision?.kind) && (!e.training || (e.training[0] === successes && e.training[1] === picks));
-    return same ? `Done: ${got}, as the step says.` :
-      `Done: ${got}. The step was written for ${e.decision ?? ''} after ${e.training?.[1]} picks: the simulator has changed since.`;
+    const b = state.whatIf.batch;
+    const count = (c) => (c ? [c.successes, c.picks] : null);
+    const batch = step.whatIf ? { paper: count(b?.paper), changed: count(b?.changed) } : null;
+    const sameBatch = !e.batch || JSON.stringify(batch) === JSON.stringify(e.batch);
+    const same = (!e.decision || e.decision === s.decision?.kind) && (!e.training || (e.training[0] === successes && e.training[1] === picks)) && sameBatch;
+    const batchText = batch ? `; at arm ${b?.arm}: ${batch.paper?.join(' of ')} held with the paper's settings, ${batch.changed?.join(' of ')} with the step's` : '';
+    return same ? `Done: ${got}${batchText}, as the step says.` :
+      `Done: ${got}${batchText}. The step was written for ${e.decision ?? ''} after ${e.training?.[1]} picks` +
+      `${e.batch ? ` and ${e.batch.paper.join(' of ')} against ${e.batch.changed.join(' of ')}` : ''}: the simulator has changed since.`;
   }
 
   const go = (i) => { location.hash = STEPS[i] ? `tour/${STEPS[i].id}` : ''; };

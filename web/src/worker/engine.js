@@ -21,7 +21,8 @@ export const api = () => wasm;
 
 /**
  * Loads and instantiates the wasm module. Returns what the page shows before any session: the core's
- * version, the grid (see `grid()`), the Table 1 protocol's constants (`protocolInfo()`: {check_picks, blocks
+ * version, the grid (see `grid()`), the trial settings a reader may change (`trialSettingsTable()`: name, unit,
+ * default, allowed range or values, basis, meaning) and the object override's (`objectOverrideTable()`), the Table 1 protocol's constants (`protocolInfo()`: {check_picks, blocks
  * with their headings, marginal_tolerance}), the paper's Table 1 (`paperTable1()`: its rows in its order), the
  * oracle bandit's default config (`defaultOracleBanditConfig()`), the default of every config
  * (`configDefaults()`: the paper's parameters, the study's runs and family, the session's seed...), the
@@ -45,6 +46,8 @@ export async function load() {
     grid: grid(),
     protocol: wasm.protocolInfo(),
     paper: wasm.paperTable1(),
+    settings: wasm.trialSettingsTable(),
+    overrides: wasm.objectOverrideTable(),
     oracle: wasm.defaultOracleBanditConfig(),
     defaults: wasm.configDefaults(),
     algorithms: wasm.algorithms(),
@@ -104,6 +107,11 @@ export function evaluateObject(config) {
  */
 export function table1Report(rows, config) {
   return wasm.table1Report(rows, config);
+}
+
+/** `successes` of `picks` as a rate with the core's 95 % Wilson interval ({rate, low, high}). */
+export function rateInterval(successes, picks) {
+  return wasm.rateInterval(successes, picks);
 }
 
 // ---------------------------------------------------------------- policy, study

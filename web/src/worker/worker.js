@@ -78,15 +78,15 @@ const ops = {
    * session with that config serves (the count depends on the config, the arm and the pick numbers only);
    * otherwise the worker opens one under CHECK_KEY, so a second arm of the same check costs no new scan.
    */
-  [OP.checkArm]: ({ config, arm, picks, marginal = false }) => {
-    const json = JSON.stringify(config);
-    let s = [...sessions.values()].find((x) => x.config === json);
-    if (!s) {
-      close(CHECK_KEY);
-      s = { learning: new Learning(config), config: json, stop: false };
-      sessions.set(CHECK_KEY, s);
-    }
-    return s.learning.checkArm(arm, picks, marginal);
+  [OP.checkArm]: ({ config, arm, picks, marginal = false }) => sessionFor(config).learning.checkArm(arm, picks, marginal),
+
+  /**
+   * The what-if batch: `picks` picks at `arm` for `config` in the check's Prior round (so both sides of a
+   * what-if pick with the same seeds), with the core's 95 % interval of the rate.
+   */
+  [OP.rateBatch]: ({ config, arm, picks }) => {
+    const c = sessionFor(config).learning.checkArm(arm, picks, false);
+    return { ...c, interval: engine.rateInterval(c.successes, c.picks) };
   },
 
   /** One object's Table 1 row for `config` (the core's protocol, as `grasp-bandit table1` runs it). */
@@ -119,6 +119,22 @@ const ops = {
     return report;
   },
 };
+
+/**
+ * A session with config `config` for check picks: any open session with that config serves (a check count
+ * depends on the config, the arm and the pick numbers only); otherwise the worker opens one under CHECK_KEY,
+ * so a second arm of the same config costs no new scan.
+ */
+function sessionFor(config) {
+  const json = JSON.stringify(config);
+  let s = [...sessions.values()].find((x) => x.config === json);
+  if (!s) {
+    close(CHECK_KEY);
+    s = { learning: new Learning(config), config: json, stop: false };
+    sessions.set(CHECK_KEY, s);
+  }
+  return s;
+}
 
 /** One pick of session `s`, with the per-arm state after it and what now decides the picked arm. */
 function onePick(s, recordPoses) {
