@@ -1,6 +1,6 @@
 // The tour end to end: an address opens its step (object, seed and captions set), and every step played
 // gives what its caption says (web/src/tour/steps.js `expect`; when the physics changes, this test says which step
-// to rewrite). The steps run in turn on one page, as a teacher walks through them: each step sets up its own
+// to rewrite; a what-if step's batch too). The steps run in turn on one page, as a teacher walks through them: each step sets up its own
 // session, so no step depends on the one before.
 
 import { test } from 'node:test';
@@ -43,6 +43,16 @@ test('every step of the tour, played, gives what it says', { timeout: RUN_TIMEOU
     const s = await page.evaluate(() => { const x = window.__demo.state.session; return { decision: x.decision, picks: x.log.length, successes: x.log.filter((r) => r.trial.success).length }; });
     ctx.figures.tour[step.id] = { ...s, ms: Date.now() - t0 };
     assert.match(status, /as the step says/, `${step.id}: ${status}`);
+    if (step.whatIf) {
+      // A what-if step: its settings are the panel's, its caption says they are not the paper's, and its
+      // batch (the paper's settings beside the step's, at the step's cell) is what `expect` says.
+      const w = await page.evaluate(() => ({ values: window.__demo.state.whatIf.values, batch: window.__demo.whatIf.batch, config: window.__demo.state.session.config }));
+      assert.deepEqual(w.values, step.whatIf.values);
+      assert.match(await page.textContent('#tour-here'), /Not the paper's setting/);
+      assert.equal(w.batch.arm, ctx.core.graspToArm(...step.whatIf.cell));
+      assert.deepEqual([[w.batch.paper.successes, w.batch.paper.picks], [w.batch.changed.successes, w.batch.changed.picks]], [step.expect.batch.paper, step.expect.batch.changed]);
+      assert.equal(await page.evaluate(() => location.hash), `#tour/${step.id}`, 'a tour step does not write a what-if address');
+    }
     if (step.id === 'ruler') await shot(page, 'tour-step.png');
   }
 }));

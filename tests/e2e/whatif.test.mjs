@@ -7,9 +7,13 @@
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
+import { join } from 'node:path';
+import { pathToFileURL } from 'node:url';
+import { ROOT } from './server.mjs';
 import { RULER_SEED, fixture, withPage, shot, axe, openRuler, newSession } from './helpers.mjs';
 
 const ctx = fixture();
+const W = await import(pathToFileURL(join(ROOT, 'web', 'src', 'whatif', 'settings.js')).href);
 
 /** The panel's rows as the core gives them: the object override's first, then the trial settings'. */
 const coreRows = () => [...ctx.core.objectOverrideTable(), ...ctx.core.trialSettingsTable()];
@@ -38,6 +42,22 @@ function coreBatch(config, arm) {
     s.free();
   }
 }
+
+test('the changed values become the core\'s partial config and the address, and back', () => {
+  const trial = ctx.core.trialSettingsTable(), overrides = ctx.core.objectOverrideTable();
+  const values = { 'pad_friction_range[1]': 1.2, grip_force_n: 4, mass_factor: 3 };
+  const patch = W.configPatch(values, trial, overrides);
+  const low = trial.find((r) => r.name === 'pad_friction_range[0]').default;
+  assert.deepEqual(patch, { trial: { pad_friction_range: [low, 1.2], grip_force_n: 4 }, object_override: { mass_factor: 3 } });
+  // The core takes it: a session opens on it, with the other settings at their defaults.
+  const s = new ctx.core.LearningSession({ object: 'ruler', ...patch });
+  s.free();
+  const hash = W.whatIfAddress({ object: 'ruler', seed: 2, arm: 854 }, values);
+  assert.deepEqual(W.whatIfAt(hash, [...overrides, ...trial]), { object: 'ruler', seed: 2, arm: 854, values, unknown: [] });
+  assert.deepEqual(W.whatIfAt('#what-if?grip_force_n=9&nosuch=1', trial).values, {}, 'a value at the paper\'s is no change');
+  assert.deepEqual(W.whatIfAt('#what-if?nosuch=1', trial).unknown, ['nosuch']);
+  assert.equal(W.whatIfAt('#tour/ruler', trial), null);
+});
 
 test('the panel\'s fields are the package\'s tables, the paper\'s value marked, the meaning on focus', () => withPage(ctx, async ({ page }) => {
   const rows = coreRows();

@@ -18,13 +18,34 @@ export const STEPS = Object.freeze([
       'the fingers and fell. After learning it grasped the ruler near its middle, where it balances. ' +
       '(Table 1: 6 of 10 picks at the prior\'s grasp, 7 of 10 at the learned one.)',
     here: "The ruler does not twist out here: the simulated ruler, a 34 g wooden one, is held even 7 cm " +
-      "from its middle (a 100 g one twists out there). What the first grasps do instead: the prior's " +
+      "from its middle (a 102 g one twists out there: the next step, a what-if, shows it). What the first grasps do instead: the prior's " +
       "favourites (arm 806 and on) lie 1 cm to the side of the ruler's centre line, so one pad lands on the " +
       "25 mm wide ruler and the fingers close on nothing; PCB rejects each at its first failure (20 misses) " +
       "until arm 882, on the centre line at the ruler's middle, holds three times and is accepted after 23 " +
       "picks: 0 of 10 at the prior's grasp, 10 of 10 at the learned one. At seed 1 the same happens in 11 " +
       "picks (arm 886). For the twist-out itself, see the garlic press (measured 2026-12-21).",
     expect: { decision: 'accepted', training: [3, 23] },
+  },
+  {
+    id: 'ruler-heavy',
+    title: 'What if: the ruler three times as heavy',
+    object: 'ruler',
+    seed: 2,
+    picks: 'decision',
+    // Not the paper's setting: the what-if panel's mass factor, and the arm its batch picks (cell 3, 10 at the
+    // orientation that closes across the ruler: 7 cm from its middle).
+    whatIf: { values: { mass_factor: 3 }, cell: [3, 10, 2] },
+    paper: 'The paper\'s ruler twisted out of the fingers when the robot grasped it near one end (Figure 1); ' +
+      'the simulated 34 g ruler does not (the step before).',
+    here: "Not the paper's setting: the ruler's mass times 3 (102 g instead of the catalog's 34 g), set in the " +
+      "what-if panel's mass factor, its centre of mass kept. After the run, the panel picks arm 854, 7 cm from " +
+      "the ruler's middle (cell 3, 10, closing across it), 20 times with each mass, with the same seeds: 20 of " +
+      "20 hold at 34 g, 0 of 20 at 102 g, which twists out of the pads as the paper's ruler did (at twice the " +
+      "mass 19 and 16 of 20 still hold at the two ends, at 2.5 times 7 and 2). The learning run itself is the " +
+      "ruler step's: the prior's favourites miss the centre line and fail at the close whatever the mass, and " +
+      "arm 882 at the middle holds three times and is accepted after 23 picks, 10 of 10 at the check " +
+      "(measured 2026-12-25).",
+    expect: { decision: 'accepted', training: [3, 23], batch: { paper: [20, 20], changed: [0, 20] } },
   },
   {
     id: 'triangle-block',
