@@ -102,8 +102,12 @@ pub fn table1_report(
     let over_seeds = Table1OverSeeds::new(&runs)
         .ok_or_else(|| JsError::new("rows: no table to summarize (the summaries need one table)"))?;
     let report = Table1Report { table, runs, over_seeds };
-    // A seed above 2^53 - 1 (given as a BigInt) is no exact Number: the report gives it back as a BigInt.
+    // The flattened table serializes as a map: as a plain object, like every other record. A rate without an
+    // interval is `null`, as the CLI's JSON writes it (the page downloads this body as the CLI's document). A
+    // seed above 2^53 - 1 (given as a BigInt) is no exact Number: the report gives it back as a BigInt.
     let serializer = serde_wasm_bindgen::Serializer::new()
+        .serialize_maps_as_objects(true)
+        .serialize_missing_as_null(true)
         .serialize_large_number_types_as_bigints(config.seed > input::MAX_SAFE_INTEGER as u64);
     Ok(Ts::new_unchecked(report.serialize(&serializer)?))
 }

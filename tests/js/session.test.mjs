@@ -66,6 +66,14 @@ test("paperTable1 is the paper's table in its order with each row's catalog obje
   // The paper's rows come block by block, in the protocol's order of the blocks.
   const order = paper.map((p) => blocks.indexOf(p.block));
   assert.deepEqual(order, [...order].sort((a, b) => a - b));
+  // The report is plain data, as the CLI's JSON: objects (not Maps), a missing interval null.
+  const row = api.evaluateObject({ object: "shoe", seed: 1 });
+  const report = api.table1Report([row], { seed: 1 });
+  assert.equal(Object.getPrototypeOf(report), Object.prototype);
+  assert.deepEqual(report.objects, [row]);
+  assert.equal(report.over_seeds.agreement.objects, 1);
+  assert.equal(report.over_seeds.prior_rate.ci95, null, "no interval over one seed");
+  assert.throws(() => api.table1Report([row, row]), /rows\[1\]\.id must be each object once, got "shoe" a second time/);
   assert.throws(() => api.table1Report("rows"), /rows.*an array of evaluateObject\(\) rows/);
   assert.throws(() => api.table1Report([{ id: "ruler" }]), /rows\[0\]\./);
 });
