@@ -23,6 +23,7 @@ mod error;
 pub mod oracle;
 mod pick;
 pub mod record;
+pub mod setting_table;
 pub mod settings;
 pub mod trajectory;
 
@@ -34,6 +35,10 @@ pub use pick::{
     MIN_FINGERTIP_HEIGHT_M, RESET_DISPLACEMENT_M, RESET_ROTATION_RAD,
 };
 pub use record::{BodyPose, FailureReason, PoseFrame, Stage, TrialRecord};
+pub use setting_table::{
+    setting_spec, trial_setting_rows, Allowed, Basis, End, Limit, SettingRow, SettingSpec, SettingValue,
+    TRIAL_SETTING_TABLE,
+};
 pub use settings::{SettingError, TrialSettings};
 
 /// Per-trial seeds, e.g. from (arm, trial number): see [`crate::seed`].

@@ -126,7 +126,7 @@ pub(super) fn check_inputs(
         return Err(TrialError::Setting(SettingError {
             name: "model_height_m",
             value: model_height_m as f64,
-            expected: "a finite height",
+            expected: "a finite height".to_owned(),
         }));
     }
     Ok(grasp)

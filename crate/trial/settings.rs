@@ -1,6 +1,7 @@
 //! Settings of a pick trial, with defaults and validation.
 
 use super::arm;
+use super::setting_table::TRIAL_SETTING_TABLE;
 use crate::scene::{GripperSpec, PadKind, PadTorsion, SceneSettings};
 use serde::{Deserialize, Serialize};
 
@@ -145,8 +146,8 @@ pub struct SettingError {
     pub name: &'static str,
     /// The value given (an `f32` setting widened to `f64`).
     pub value: f64,
-    /// Its range, in words.
-    pub expected: &'static str,
+    /// Its range, in words ([`crate::trial::Allowed::words`] for a setting of the table).
+    pub expected: String,
 }
 
 /// A checked value as the user wrote it: an `f32` setting widened to `f64` is written as the `f32` it is
@@ -161,100 +162,10 @@ pub(crate) fn as_given(value: f64) -> String {
 }
 
 impl TrialSettings {
-    /// Checks every field; NaN and infinities are rejected everywhere.
+    /// Checks every numeric field against its range in [`TRIAL_SETTING_TABLE`], in the table's order; NaN
+    /// and infinities are rejected everywhere.
     pub fn validate(&self) -> Result<(), SettingError> {
-        let spec = self.gripper();
-        let checks: [(&'static str, f64, bool, &'static str); 12] = [
-            ("servo_noise_m", self.servo_noise_m as f64, (0.0..=0.02).contains(&self.servo_noise_m), "0 to 0.02 m"),
-            (
-                "servo_noise_rad",
-                self.servo_noise_rad as f64,
-                (0.0..=0.5).contains(&self.servo_noise_rad),
-                "0 to 0.5 rad",
-            ),
-            (
-                "grip_force_n",
-                self.grip_force_n as f64,
-                self.grip_force_n > 0.0 && self.grip_force_n <= 200.0,
-                "above 0 and at most 200 N",
-            ),
-            (
-                "timestep_s",
-                self.timestep_s as f64,
-                self.timestep_s >= 1.0 / 2000.0 && self.timestep_s <= 1.0 / 60.0,
-                "1/2000 to 1/60 s",
-            ),
-            ("solver_iterations", self.solver_iterations as f64, (1..=32).contains(&self.solver_iterations), "1 to 32"),
-            (
-                "grasp_below_model_m",
-                self.grasp_below_model_m as f64,
-                self.grasp_below_model_m >= 0.0 && self.grasp_below_model_m < spec.finger_length_m,
-                "0 to below the finger length",
-            ),
-            ("lift_m", self.lift_m as f64, self.lift_m > 0.02 && self.lift_m <= 0.5, "above 0.02 and at most 0.5 m"),
-            ("shake_stroke_m", self.shake_stroke_m as f64, (0.0..=0.5).contains(&self.shake_stroke_m), "0 to 0.5 m"),
-            (
-                "speed_ratio",
-                self.speed_ratio as f64,
-                self.speed_ratio > 0.0 && self.speed_ratio <= 1.0,
-                "above 0 and at most 1",
-            ),
-            (
-                "arm_accel_m_s2",
-                self.arm_accel_m_s2 as f64,
-                (0.5..=50.0).contains(&self.arm_accel_m_s2),
-                "0.5 to 50 m/s^2",
-            ),
-            (
-                "pose_sample_hz",
-                self.pose_sample_hz as f64,
-                self.pose_sample_hz > 0.0 && self.pose_sample_hz <= 1000.0,
-                "above 0 and at most 1000 Hz",
-            ),
-            (
-                "prediction_distance_m",
-                self.prediction_distance_m as f64,
-                self.prediction_distance_m > 0.0 && self.prediction_distance_m <= 0.05,
-                "above 0 and at most 0.05 m",
-            ),
-        ];
-        // `contains` and comparisons are false for NaN, so NaN fails every check.
-        match checks.into_iter().find(|(_, _, ok, _)| !ok) {
-            Some((name, value, _, expected)) => Err(SettingError { name, value, expected }),
-            None => self.validate_scatter(),
-        }
-    }
-
-    /// Checks the scatter's fields (see [`TrialSettings::without_scatter`]); NaN fails every check.
-    fn validate_scatter(&self) -> Result<(), SettingError> {
-        let [lo, hi] = self.pad_friction_range;
-        let checks: [(&'static str, f32, bool, &'static str); 6] = [
-            (
-                "poor_view_servo_gain",
-                self.poor_view_servo_gain,
-                (0.0..=10.0).contains(&self.poor_view_servo_gain),
-                "0 to 10",
-            ),
-            (
-                "placement_noise_m",
-                self.placement_noise_m,
-                (0.0..=0.02).contains(&self.placement_noise_m),
-                "0 to 0.02 m",
-            ),
-            (
-                "placement_noise_rad",
-                self.placement_noise_rad,
-                (0.0..=0.5).contains(&self.placement_noise_rad),
-                "0 to 0.5 rad",
-            ),
-            ("settle_s", self.settle_s, (0.0..=2.0).contains(&self.settle_s), "0 to 2 s"),
-            ("pad_friction_range[0]", lo, lo > 0.0 && lo <= 2.0, "above 0 and at most 2"),
-            ("pad_friction_range[1]", hi, hi >= lo && hi <= 2.0, "at least pad_friction_range[0] and at most 2"),
-        ];
-        match checks.into_iter().find(|(_, _, ok, _)| !ok) {
-            Some((name, value, _, expected)) => Err(SettingError { name, value: value as f64, expected }),
-            None => Ok(()),
-        }
+        TRIAL_SETTING_TABLE.iter().try_for_each(|spec| spec.check(self))
     }
 
     /// The hand's speed cap in the arm's moves, m/s: [`Self::speed_ratio`] of the speed at full ratio.

@@ -23,6 +23,8 @@ pub struct Cli {
 pub enum Command {
     /// The paper's 30 objects: ids (for --object), masses, parts, sizes.
     Objects(super::objects::Args),
+    /// Every trial setting (--trial JSON): name, unit, default, allowed values, sourced or assumed.
+    Settings(super::settings::Args),
     /// The per-arm policy table (accept / reject / continue for S, F = 0..max-count).
     Policy(super::policy::Args),
     /// Replay recorded outcomes through an algorithm.
@@ -51,6 +53,7 @@ pub enum Command {
 pub fn run(command: Command) -> Result<(), CliError> {
     match command {
         Command::Objects(args) => super::objects::run(args),
+        Command::Settings(args) => super::settings::run(args),
         Command::Policy(args) => super::policy::run(args),
         Command::Replay(args) => super::replay::run(args),
         Command::Scan(args) => super::scan::run(args),

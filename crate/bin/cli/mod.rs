@@ -17,5 +17,6 @@ pub mod pick;
 pub mod policy;
 pub mod replay;
 pub mod scan;
+pub mod settings;
 pub mod study;
 pub mod table1;

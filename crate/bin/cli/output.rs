@@ -5,6 +5,7 @@ use std::fs::{File, OpenOptions};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
+use comfy_table::{ContentArrangement, LineStyle, Table, TableStyle};
 use grasp_bandit::bandit::Params;
 use grasp_bandit::evaluation::MeanInterval;
 use serde::Serialize;
@@ -151,3 +152,19 @@ pub fn mean_interval(m: Option<&MeanInterval>, decimals: usize) -> String {
         }
     }
 }
+
+/// An empty text table with `header`: columns aligned by `comfy-table`, no borders but a rule under the
+/// header, as wide as its contents (no wrapping: a saved table reads the same at any terminal width).
+pub fn text_table<const N: usize>(header: [&str; N]) -> Table {
+    let mut table = Table::new();
+    table.load_style(TEXT_STYLE).set_content_arrangement(ContentArrangement::Disabled).set_header(header);
+    table
+}
+
+/// `table` as text, each line without the padding after its last column.
+pub fn render(table: &Table) -> String {
+    table.lines().map(|line| line.trim_end().to_owned()).collect::<Vec<_>>().join("\n")
+}
+
+/// Columns apart by spaces, a rule of dashes under the header.
+const TEXT_STYLE: TableStyle = TableStyle::new().header_separator(LineStyle::none().fill('-').junction(' '));
