@@ -5,7 +5,7 @@
 use super::defaults::ConfigDefaults;
 use super::input;
 use crate::evaluation::{Block, ObjectResult, Table1, Table1OverSeeds, PAPER_TABLE1};
-use crate::objects::catalog;
+use crate::objects::{self, catalog};
 use crate::session::SessionConfig;
 use crate::trial::Count;
 use serde::{Deserialize, Serialize};
@@ -68,8 +68,9 @@ pub struct Table1Report {
     pub over_seeds: Table1OverSeeds,
 }
 
-/// Table 1 of `rows` (evaluateObject's rows of one config, in any order; each object once) for `config`
-/// (the partial session config the rows were run with: its algorithm and seed name the table).
+/// Table 1 of `rows` (evaluateObject's rows of one config, in any order, put in catalog order as the CLI's;
+/// each object once) for `config` (the partial session config the rows were run with: its algorithm and seed
+/// name the table).
 #[wasm_bindgen(js_name = table1Report)]
 pub fn table1_report(
     #[wasm_bindgen(unchecked_param_type = "ObjectResult[]")] rows: JsValue,
@@ -83,7 +84,7 @@ pub fn table1_report(
         }
         .into());
     }
-    let rows: Vec<ObjectResult> = js_sys::Array::from(&rows)
+    let mut rows: Vec<ObjectResult> = js_sys::Array::from(&rows)
         .iter()
         .enumerate()
         .map(|(i, r)| input::record(&format!("rows[{i}]"), &r))
@@ -97,6 +98,10 @@ pub fn table1_report(
         .into());
     }
     let config: SessionConfig = input::config("config", &config, &ConfigDefaults::default().session, &[])?;
+    // The CLI's rows come in catalog order before `from_rows` orders them by block (stably): rows that
+    // finished in any order are put in catalog order first, so the table is the CLI's whatever the order.
+    let order = objects::ids();
+    rows.sort_by_key(|r| order.iter().position(|&id| id == r.id).unwrap_or(order.len()));
     let table = Table1::from_rows(&config, rows);
     let runs = vec![table.clone()];
     let over_seeds = Table1OverSeeds::new(&runs)

@@ -61,7 +61,7 @@ test('the changed values become the core\'s partial config and the address, and 
 
 test('the panel\'s fields are the package\'s tables, the paper\'s value marked, the meaning on focus', () => withPage(ctx, async ({ page }) => {
   const rows = coreRows();
-  const fields = await page.$$eval('#whatif-fields [data-setting]', (els) => els.map((el) => ({
+  const fields = await page.$$eval('#whatif-fields .whatif-field', (els) => els.map((el) => ({
     name: el.dataset.setting,
     value: el.querySelector('input, select').value,
     paper: el.querySelector('.whatif-paper').textContent,
@@ -69,8 +69,10 @@ test('the panel\'s fields are the package\'s tables, the paper\'s value marked, 
   })));
   assert.deepEqual(fields.map((f) => f.name), rows.map((r) => r.name), 'one field per row, in the core\'s order');
   for (const [f, r] of fields.map((f, i) => [f, rows[i]])) {
-    assert.equal(f.value, String(r.default), `${r.name}: starts at the paper's value`);
-    assert.equal(f.paper, `paper's: ${r.default}`, `${r.name}: the paper's value marked`);
+    // A number is shown as the shortest decimal of the core's f32 (0.003, not 0.003000000026077032).
+    assert.equal(f.value, W.valueText(r.default), `${r.name}: starts at the paper's value`);
+    if (typeof r.default === 'number') assert.equal(Math.fround(Number(f.value)), Math.fround(r.default), r.name);
+    assert.equal(f.paper, `paper's: ${f.value}`, `${r.name}: the paper's value marked`);
     assert.ok(f.title.includes(r.meaning), `${r.name}: its meaning on hover`);
   }
   // A row of names is a choice of the core's values.
@@ -97,7 +99,7 @@ test('a changed setting changes the picks and the address; the batch is the core
   assert.equal(new URLSearchParams(hash.slice('#what-if?'.length)).get('servo_noise_m'), '0.01');
   assert.equal(await page.textContent('#whatif-title'), "(1 changed: not the paper's settings)");
   // The batch: the prior's favourite (no pick yet), under both settings, as the core counts them.
-  const arm = ctx.core.scan('ruler', RULER_SEED).bestArm();
+  const arm = (() => { const s = new ctx.core.LearningSession(paperConfig); try { return s.priorBestArm(); } finally { s.free(); } })();
   assert.equal(batch.arm, arm);
   assert.deepEqual(batch.changed, coreBatch(config, arm));
   assert.deepEqual(batch.paper, coreBatch(paperConfig, arm));

@@ -9,6 +9,19 @@ export function fieldOf(name) {
   return m ? [m[1], Number(m[2])] : [name, null];
 }
 
+/**
+ * A setting's value as text: a number as the shortest decimal that is the same f32 (the core holds the trial
+ * settings as f32, which JS receives widened: 0.003 arrives as 0.003000000026077032), a name as it is.
+ */
+export function valueText(value) {
+  if (typeof value !== 'number' || !Number.isFinite(value)) return String(value);
+  for (let digits = 1; digits <= 17; digits++) {
+    const text = String(Number(value.toPrecision(digits)));
+    if (Math.fround(Number(text)) === Math.fround(value)) return text;
+  }
+  return String(value);
+}
+
 /** Whether `value` is `row`'s default (a number compared as the f32 the core holds, a name as given). */
 export function isDefault(row, value) {
   if (typeof row.default === 'number') return Math.fround(Number(value)) === Math.fround(row.default);

@@ -3,7 +3,7 @@
 // focus; changed fields marked; and the batch at the arm under study, the paper's settings beside the changed
 // ones, each a rate with its 95 % interval. It reads what it is given (state.js `whatIf`, the core's rows).
 
-import { isDefault } from './settings.js';
+import { isDefault, valueText } from './settings.js';
 
 const BASIS = { sourced: 'sourced', assumed: 'assumed (no source gives it)', numerical: 'a setting of the simulation' };
 
@@ -41,9 +41,9 @@ export class WhatIfView {
     }
     input.id = id;
     input.dataset.setting = row.name;
-    input.value = String(row.default);
+    input.value = valueText(row.default);
     const about = `${row.meaning}. Allowed: ${row.allowed}. ${row.basis === 'what_if' ? 'A what-if of the object, not the paper\'s' : `The value is ${BASIS[row.basis] ?? row.basis}`}.`;
-    const mark = Object.assign(document.createElement('span'), { id: `${id}-paper`, className: 'small whatif-paper', textContent: `paper's: ${row.default}` });
+    const mark = Object.assign(document.createElement('span'), { id: `${id}-paper`, className: 'small whatif-paper', textContent: `paper's: ${valueText(row.default)}` });
     const described = Object.assign(document.createElement('span'), { id: `${id}-about`, className: 'visually-hidden', textContent: about });
     input.setAttribute('aria-describedby', `${id}-paper ${id}-about`);
     wrap.title = about;
@@ -61,7 +61,7 @@ export class WhatIfView {
     for (const row of this.rows) {
       const input = this.inputs.get(row.name);
       const changed = Object.hasOwn(values, row.name) && !isDefault(row, values[row.name]);
-      input.value = String(changed ? values[row.name] : row.default);
+      input.value = valueText(changed ? values[row.name] : row.default);
       input.parentElement.classList.toggle('changed', changed);
     }
     const n = Object.keys(values).length;
