@@ -63,7 +63,7 @@ pub struct BlockOverSeeds {
     /// Objects in the block, over all seeds (0 on a seed where it has none).
     pub objects: MeanInterval,
     /// Rates pooled over the block's objects, over the seeds on which the block has objects; `None` if it
-    /// has none on any seed: the Prior column's rate.
+    /// is empty on every seed: the Prior column's rate.
     pub prior_rate: Option<MeanInterval>,
     /// The Training column's rate, pooled as `prior_rate`.
     pub training_rate: Option<MeanInterval>,

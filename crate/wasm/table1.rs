@@ -68,7 +68,7 @@ pub struct Table1Report {
     pub over_seeds: Table1OverSeeds,
 }
 
-/// Table 1 of `rows` (evaluateObject's rows of one config, in any order, put in catalog order as the CLI's;
+/// Table 1 of `rows` (evaluateObject's rows of one config, in whatever order, put in catalog order as the CLI's;
 /// each object once) for `config` (the partial session config the rows were run with: its algorithm and seed
 /// name the table).
 #[wasm_bindgen(js_name = table1Report)]
