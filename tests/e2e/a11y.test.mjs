@@ -33,7 +33,7 @@ test('no serious or critical axe-core violation on any view', () => withPage(ctx
   await page.waitForFunction(() => window.__demo.picks >= 1 && !document.getElementById('btn-pick').disabled, null, { timeout: 60000 });
   const found = {};
   found.learn = await axe(page);
-  for (const view of ['tour', 'oracle', 'study']) {
+  for (const view of ['tour', 'oracle', 'study', 'table1']) {
     await page.click(`#tab-${view}`);
     found[view] = await axe(page);
   }

@@ -190,7 +190,7 @@ test('a phone-sized viewport (390 x 844) works', () => withPage(ctx, async ({ pa
   await page.click('#btn-pick');
   await page.waitForFunction(() => window.__demo.picks >= 1, null, { timeout: 60000 });
   assert.equal(await logRows(page), 1);
-  for (const view of ['oracle', 'study', 'tour']) {
+  for (const view of ['oracle', 'study', 'tour', 'table1']) {
     await page.click(`#tab-${view}`);
     await shot(page, `phone-${view}.png`);
     assert.ok(await overflow() <= 1, `the ${view} view is wider than the phone`);

@@ -60,6 +60,7 @@ export function createLearn(app) {
     drawPolicy();
     if (!state.object) return;
     const config = sessionConfig();
+    $('object-info').textContent = views.objectSummary(state.object, config.object_override?.mass_factor ?? 1);
     setStatus(`Scanning ${state.object.name}…`);
     await sessionTask('scan', async () => {
       state.session = null;

@@ -110,10 +110,15 @@ export function markChosen(container, id) {
   for (const b of container.children) b.setAttribute('aria-checked', String(b.dataset.id === id));
 }
 
-/** A line about a catalog object: mass, parts, material, what IR cannot see, and its description. */
-export function objectSummary(o) {
+/**
+ * A line about a catalog object: mass, parts, material, what IR cannot see, and its description; with a
+ * what-if's `massFactor` (not 1) the mass it is picked at, beside the catalog's.
+ */
+export function objectSummary(o, massFactor = 1) {
   const unseen = o.transparent_parts;
-  return `${o.name}: ${(o.mass_kg * 1000).toFixed(0)} g, ${o.parts} part${o.parts === 1 ? '' : 's'}` +
+  const grams = (kg) => `${(kg * 1000).toFixed(0)} g`;
+  const mass = massFactor === 1 ? grams(o.mass_kg) : `${grams(o.mass_kg * massFactor)} in the what-if (the catalog's ${grams(o.mass_kg)} × ${massFactor})`;
+  return `${o.name}: ${mass}, ${o.parts} part${o.parts === 1 ? '' : 's'}` +
     (o.material ? `, ${o.material}` : '') + (unseen ? `, ${unseen} invisible to IR` : '') +
     (o.description ? `. ${o.description[0].toUpperCase()}${o.description.slice(1)}` : '');
 }
