@@ -71,6 +71,10 @@ test('three objects\' rows equal the core\'s for the seed, beside the paper\'s; 
   assert.equal(await page.locator('#t1-table tr[data-done="1"]').count(), 3);
   assert.equal(await page.locator('#t1-blocks tbody tr').count(), 5, 'three blocks, the total and the paper\'s');
   assert.match(await page.textContent('#t1-agreement'), /In the paper's block: \d of 3/);
+  // The totals' pooled Prior count with the core's 95 % interval.
+  const prior = ctx.core.rateInterval(...report.totals.prior);
+  const totals = await page.$$eval('#t1-blocks tbody tr', (trs) => trs.map((tr) => tr.textContent));
+  assert.ok(totals[3].includes(`(${report.totals.prior.join('/')}; 95 % ${prior.low.toFixed(2)} to ${prior.high.toFixed(2)})`), totals[3]);
   // The JSON download: the core's report under the CLI's produced_by.
   const [download] = await Promise.all([page.waitForEvent('download'), page.click('#btn-t1-json')]);
   const doc = JSON.parse(readFileSync(await download.path(), 'utf8'));

@@ -154,3 +154,19 @@ test('the keyboard reaches the panel: its fields and buttons', () => withPage(ct
   for (let n = 0; n < 40 && (await page.evaluate(() => document.activeElement?.id)) !== 'btn-whatif-compare'; n++) await page.keyboard.press('Tab');
   assert.equal(await page.evaluate(() => document.activeElement?.id), 'btn-whatif-compare');
 }));
+
+test('Table 1 runs with the what-if, says so, and its command carries the trial settings', () => withPage(ctx, async ({ page }) => {
+  await page.selectOption('#speed', '0');
+  await setField(page, 'servo_noise_m', 0.01);
+  await page.click('#tab-table1');
+  await page.click('#t1-objects-box summary');
+  await page.click('#btn-t1-none');
+  await page.check('#t1-objects input[value="shoe"]');
+  await page.click('#btn-t1-run');
+  await page.waitForSelector('#view-table1[data-table1-done="1"]', { timeout: 240000 });
+  const row = await page.evaluate(() => window.__demo.state.table1.report.objects[0]);
+  const seed = ctx.core.configDefaults().session.seed;
+  assert.deepEqual(row, ctx.core.evaluateObject({ object: 'shoe', seed, trial: { servo_noise_m: 0.01 } }));
+  assert.match(await page.textContent('#t1-whatif'), /not the paper's: servo_noise_m 0\.01 m/);
+  assert.match(await page.textContent('#t1-command'), / --trial '\{"servo_noise_m":0\.01\}' --json$/);
+}));

@@ -71,11 +71,12 @@ export function createState() {
 /**
  * A Table 1 run: `config` (the session config every object's row is run with; `config.object` is each
  * object's own) over the catalog ids `objects`, in the paper's order. `rows` the finished rows by id
- * (evaluateObject's), `report` the core's table1Report of them (after every row), `running`, `stopping`
+ * (evaluateObject's), `report` the core's table1Report of them (after every row), `intervals` the core's 95 %
+ * intervals of its totals' pooled counts (Prior, Training, Marginal, then the paper's three), `running`, `stopping`
  * (Stop was pressed: the objects under way finish), the start time and the wall time of each finished row.
  */
 export function table1State(config, objects) {
-  return { config, objects, rows: {}, report: null, running: true, stopping: false, workers: 0, started_ms: 0, elapsed_ms: 0, error: null };
+  return { config, objects, rows: {}, report: null, intervals: null, running: true, stopping: false, workers: 0, started_ms: 0, elapsed_ms: 0, error: null };
 }
 
 /** Finished and asked-for objects of Table 1 run `t`. */

@@ -45,6 +45,8 @@ export const OP = Object.freeze({
   evaluate: 'evaluate',
   /** The Table 1 of finished rows {rows, config}, with the CLI's summaries (the core's table1Report). */
   table1Report: 'table1Report',
+  /** The core's 95 % interval of each count of {counts} ([[successes, picks], ...]): [{rate, low, high}, ...]. */
+  rateIntervals: 'rateIntervals',
   /** The simulation study {runs, seed, family}, drawn as it goes. */
   study: 'study',
 });

@@ -51,6 +51,9 @@ export function createTable1(app) {
           t.rows[row.id] = row;
           t.elapsed_ms = performance.now() - t.started_ms;
           t.report = await call(OP.table1Report, { rows: Object.values(t.rows), config: t.config });
+          // Over one seed the CLI's rates have no interval; the totals' pooled counts get the core's Wilson one.
+          const tot = t.report.totals;
+          t.intervals = await call(OP.rateIntervals, { counts: [tot.prior, tot.training, tot.marginal, tot.paper_prior, tot.paper_training, tot.paper_marginal] });
           draw();
         },
       });

@@ -124,12 +124,14 @@ export class Table1View {
     const s = report.over_seeds, tot = report.totals;
     const headings = Object.fromEntries(core.protocol.blocks.map((b) => [b.block, b.heading]));
     const rate = (c) => (c[1] ? (c[0] / c[1]).toFixed(2) : '–');
+    // The pooled count's 95 % interval (the core's Wilson interval, t.intervals), where it has come.
+    const ci = (i) => { const x = t.intervals?.[i]; return x ? `; 95 % ${x.low.toFixed(2)} to ${x.high.toFixed(2)}` : ''; };
     el.blocks.replaceChildren(
       ...s.blocks.map((b) => row([headings[b.block], meanInterval(b.objects, 1), meanInterval(b.prior_rate, 2), meanInterval(b.training_rate, 2), meanInterval(b.marginal_rate, 2)])),
-      row(['Total (simulated)', report.objects.length, `${meanInterval(s.prior_rate, 2)} (${fraction(tot.prior)})`,
-        `${meanInterval(s.training_rate, 2)} (${fraction(tot.training)})`, `${meanInterval(s.marginal_rate, 2)} (${fraction(tot.marginal)})`], { classes: { 0: 'name' } }),
-      row(["The paper's Baxter, same objects", '', `${rate(tot.paper_prior)} (${fraction(tot.paper_prior)})`,
-        `${rate(tot.paper_training)} (${fraction(tot.paper_training)})`, `${rate(tot.paper_marginal)} (${fraction(tot.paper_marginal)})`], { classes: { 0: 'name' } }),
+      row(['Total (simulated)', report.objects.length, `${meanInterval(s.prior_rate, 2)} (${fraction(tot.prior)}${ci(0)})`,
+        `${meanInterval(s.training_rate, 2)} (${fraction(tot.training)}${ci(1)})`, `${meanInterval(s.marginal_rate, 2)} (${fraction(tot.marginal)}${ci(2)})`], { classes: { 0: 'name' } }),
+      row(["The paper's Baxter, same objects", '', `${rate(tot.paper_prior)} (${fraction(tot.paper_prior)}${ci(3)})`,
+        `${rate(tot.paper_training)} (${fraction(tot.paper_training)}${ci(4)})`, `${rate(tot.paper_marginal)} (${fraction(tot.paper_marginal)}${ci(5)})`], { classes: { 0: 'name' } }),
     );
     const a = s.agreement, n = a.objects, picks = core.protocol.check_picks;
     const zero = a.marginal_zero_on_some_seed;

@@ -95,6 +95,8 @@ const ops = {
   /** The Table 1 of `rows` (finished rows of `config`) with the CLI's summaries, from the core. */
   [OP.table1Report]: ({ rows, config }) => engine.table1Report(rows, config),
 
+  [OP.rateIntervals]: ({ counts }) => counts.map(([successes, picks]) => engine.rateInterval(successes, picks)),
+
   /** Whether decided session `key` keeps its first grasp (the core's rule for Table 1's top block). */
   [OP.keepsFirstGrasp]: ({ key }) => session(key).learning.keepsFirstGrasp(),
 
