@@ -8,10 +8,12 @@ use std::path::Path;
 
 use grasp_bandit::grasp::GraspCell;
 use grasp_bandit::objects;
+use grasp_bandit::objects::ObjectShapes;
 use grasp_bandit::perception::PerceptionSettings;
+use grasp_bandit::seed::derive_seed;
 use grasp_bandit::session::perceived_model;
 use grasp_bandit::trial::oracle::{estimate_arm, OracleReport};
-use grasp_bandit::trial::TrialSettings;
+use grasp_bandit::trial::{pick_shapes, TrialSettings};
 use serde_json::Value;
 
 /// The map of `id` as committed: its `produced_by` and its body.
@@ -44,18 +46,23 @@ fn every_object_has_a_map_of_the_current_settings() {
     }
 }
 
+/// A sample of each map's arms simulated again gives the map's counts, and each of its picks has the outcome
+/// (success, stage, reason) the trial run to its end gives it: the early exit changes no outcome. (The maps
+/// were made by the full-length trial before the early exit, df604da, and by the early exit since.)
 #[test]
 fn a_sample_of_arms_simulated_again_gives_the_maps_counts() {
     let settings = TrialSettings::default();
+    let full = TrialSettings { run_to_end: true, ..settings };
     for object in objects::catalog() {
         let (_, report) = map(&object.id);
         let model = perceived_model(&object, report.seed).unwrap();
+        let shapes = ObjectShapes::new(&object).unwrap();
         // The best arm (where the physics decides most) and one from the middle of the list.
         let best = report.arms.iter().max_by(|a, b| a.rate.total_cmp(&b.rate).then(b.arm.cmp(&a.arm))).unwrap();
         for stored in [best, &report.arms[report.arms.len() / 2]] {
             let g = GraspCell::from_arm(stored.arm).unwrap();
-            let again =
-                estimate_arm(&object, g, model.height_m(g.ix, g.iy), &settings, report.seed, stored.trials).unwrap();
+            let height_m = model.height_m(g.ix, g.iy);
+            let again = estimate_arm(&object, g, height_m, &settings, report.seed, stored.trials).unwrap();
             assert_eq!(
                 (again.successes, again.trials),
                 (stored.successes, stored.trials),
@@ -63,6 +70,17 @@ fn a_sample_of_arms_simulated_again_gives_the_maps_counts() {
                 object.id,
                 stored.arm
             );
+            for i in 0..stored.trials {
+                let seed = derive_seed(report.seed, stored.arm as u64, i as u64);
+                let [early, to_end] = [&settings, &full]
+                    .map(|s| pick_shapes(&shapes, g, height_m, s, seed, false).unwrap())
+                    .map(|r| (r.success, r.stage, r.reason));
+                assert_eq!(
+                    early, to_end,
+                    "{} arm {} trial {i}: stopping early changed the outcome",
+                    object.id, stored.arm
+                );
+            }
         }
     }
 }

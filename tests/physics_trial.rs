@@ -31,26 +31,28 @@ const GOLDEN_CASES: [(&str, usize, usize, usize, u64); 7] = [
     ("packing-tape", 10, 14, 2, 100),
 ];
 
-fn golden_records() -> Vec<TrialRecord> {
-    let settings = TrialSettings::default();
+fn golden_records(settings: &TrialSettings) -> Vec<TrialRecord> {
     GOLDEN_CASES
         .iter()
         .map(|(id, ix, iy, o, seed)| {
             let (object, grasp) = (by_id(id).unwrap(), GraspCell::new(*ix, *iy, *o).unwrap());
-            pick(&object, grasp, perceived_height_m(&object, *seed, grasp).unwrap(), &settings, *seed, false).unwrap()
+            pick(&object, grasp, perceived_height_m(&object, *seed, grasp).unwrap(), settings, *seed, false).unwrap()
         })
         .collect()
 }
 
-/// Regenerate with `GOLDEN_UPDATE=1 cargo test --test core physics_trial::golden` (natively).
-#[wasm_bindgen_test(unsupported = test)]
-fn golden_trials_are_reproduced_exactly() {
-    let json = serde_json::to_string_pretty(&golden_records()).unwrap() + "\n";
+/// The trial run to its end, as it ran before it stopped early.
+fn run_to_end() -> TrialSettings {
+    TrialSettings { run_to_end: true, ..TrialSettings::default() }
+}
+
+/// `records` as JSON against the golden file `name` (its text `golden`); rewritten when `GOLDEN_UPDATE` is set.
+fn assert_golden(records: &[TrialRecord], name: &str, golden: &str) {
+    let json = serde_json::to_string_pretty(records).unwrap() + "\n";
     #[cfg(not(target_arch = "wasm32"))]
     if std::env::var_os("GOLDEN_UPDATE").is_some() {
-        std::fs::write(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/golden/trials.json"), &json).unwrap();
+        std::fs::write(format!("{}/tests/golden/{name}", env!("CARGO_MANIFEST_DIR")), &json).unwrap();
     }
-    let golden = include_str!("golden/trials.json");
     let diff: Vec<String> = json
         .lines()
         .zip(golden.lines())
@@ -58,7 +60,57 @@ fn golden_trials_are_reproduced_exactly() {
         .filter(|(_, (a, b))| a != b)
         .map(|(i, (a, b))| format!("line {}: got {} want {}", i + 1, a.trim(), b.trim()))
         .collect();
-    assert!(diff.is_empty() && json == golden, "records differ from tests/golden/trials.json:\n{}", diff.join("\n"));
+    assert!(diff.is_empty() && json == golden, "records differ from tests/golden/{name}:\n{}", diff.join("\n"));
+}
+
+/// Regenerate with `GOLDEN_UPDATE=1 cargo test --test core physics_trial::golden` (natively).
+#[wasm_bindgen_test(unsupported = test)]
+fn golden_trials_are_reproduced_exactly() {
+    assert_golden(&golden_records(&TrialSettings::default()), "trials.json", include_str!("golden/trials.json"));
+}
+
+/// `run_to_end` is the trial as it was before it stopped early: its golden file holds the records that
+/// trial gave (committed before the early exit existed, at df604da, as `trials.json`).
+#[wasm_bindgen_test(unsupported = test)]
+fn golden_trials_run_to_end_are_the_full_length_trials() {
+    assert_golden(
+        &golden_records(&run_to_end()),
+        "trials_run_to_end.json",
+        include_str!("golden/trials_run_to_end.json"),
+    );
+}
+
+/// Stopping once the outcome is known keeps every outcome: success, the stage and the reason are those of
+/// the trial run to its end, which it never outlasts. (tests/oracle_maps.rs checks the same on the maps'
+/// sample arms.)
+#[wasm_bindgen_test(unsupported = test)]
+fn stopping_early_keeps_every_outcome() {
+    let early = golden_records(&TrialSettings::default());
+    let full = golden_records(&run_to_end());
+    for ((e, f), case) in early.iter().zip(&full).zip(GOLDEN_CASES) {
+        assert_eq!((e.success, e.stage, e.reason), (f.success, f.stage, f.reason), "{case:?}");
+        assert!(e.simulated_s <= f.simulated_s, "{case:?}: {} s against {} s", e.simulated_s, f.simulated_s);
+        if e.success {
+            assert_eq!(e, f, "{case:?}: a success runs every stage either way");
+        } else {
+            assert!(e.simulated_s < f.simulated_s, "{case:?}: a failure stops early");
+        }
+    }
+}
+
+/// Recording poses lets a dropped object land in the animation and leaves the record as it is: the
+/// triangle block slipping on its slopes, recorded and not.
+#[wasm_bindgen_test(unsupported = test)]
+fn recording_a_failure_adds_its_landing_to_the_poses_only() {
+    let block = by_id("triangle-block").unwrap();
+    let (g, s) = (GraspCell::new(10, 10, 0).unwrap(), TrialSettings::default());
+    let h = perceived_height_m(&block, 2, g).unwrap();
+    let plain = pick(&block, g, h, &s, 2, false).unwrap();
+    let recorded = pick(&block, g, h, &s, 2, true).unwrap();
+    assert_eq!((plain.stage, plain.reason), (Stage::Lift, Some(FailureReason::SlippedOnLift)));
+    assert_eq!(TrialRecord { poses: None, ..recorded.clone() }, plain);
+    let frames = recorded.poses.unwrap().len() as f32;
+    assert!(frames > (plain.simulated_s + 0.25) * s.pose_sample_hz, "{frames} frames for {} s", plain.simulated_s);
 }
 
 #[wasm_bindgen_test(unsupported = test)]

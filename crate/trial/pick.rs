@@ -53,6 +53,9 @@ const CLOSE_S: f32 = 0.35;
 const OPEN_S: f32 = 0.25;
 const SETTLE_S: f32 = 0.05;
 const HOLD_AFTER_SHAKE_S: f32 = 0.15;
+/// Rest after a failure, seconds, for a dropped object to land before the record measures where it lies
+/// (only with [`TrialSettings::run_to_end`] or recorded poses).
+const FAILURE_REST_S: f32 = 0.3;
 const RETREAT_CLEARANCE_M: f32 = 0.05;
 
 /// Height of the object's lowest point above the table when the hand lets go of it on its mark, metres
@@ -243,30 +246,34 @@ impl<'a> Pick<'a> {
                 self.follow(Move::vertical(here, DESCENT_BACK_OFF_M, arm));
             }
 
+            // Fingers that have shut on nothing stay shut under the closing force, so a shut gripper
+            // decides the close, the lift and the shake at once (Self::follow_unless).
             self.stage = Stage::Close;
             self.scene.command(FingerCommand::Close { force_n });
-            self.hold(CLOSE_S);
+            self.hold_unless(CLOSE_S, Self::shut);
             grip_gap_m = self.scene.gripper.gap_m(&self.scene.world);
-            if grip_gap_m < self.scene.gripper.closed_gap_m() {
+            if self.shut() {
                 break 'trial (Stage::Close, Some(FailureReason::Missed));
             }
             let grip_pose = self.palm;
 
             // 3. Lift and shake.
             self.stage = Stage::Lift;
-            self.follow(Move::vertical(grip_pose, s.lift_m, arm));
-            if !self.held() {
+            if self.follow_unless(Move::vertical(grip_pose, s.lift_m, arm), Self::shut) || !self.held() {
                 break 'trial (Stage::Lift, Some(FailureReason::SlippedOnLift));
             }
             let lifted = self.palm;
             self.stage = Stage::Shake;
             for _ in 0..2 {
-                self.follow(Move::vertical(lifted, s.shake_stroke_m, arm));
+                if self.follow_unless(Move::vertical(lifted, s.shake_stroke_m, arm), Self::shut) {
+                    break 'trial (Stage::Shake, Some(FailureReason::DroppedInShake));
+                }
                 let top = self.palm;
-                self.follow(Move::vertical(top, -s.shake_stroke_m, arm));
+                if self.follow_unless(Move::vertical(top, -s.shake_stroke_m, arm), Self::shut) {
+                    break 'trial (Stage::Shake, Some(FailureReason::DroppedInShake));
+                }
             }
-            self.hold(HOLD_AFTER_SHAKE_S);
-            if !self.held() {
+            if self.hold_unless(HOLD_AFTER_SHAKE_S, Self::shut) || !self.held() {
                 break 'trial (Stage::Shake, Some(FailureReason::DroppedInShake));
             }
 
@@ -290,18 +297,19 @@ impl<'a> Pick<'a> {
             }
             (Stage::Done, None)
         };
-        // A failed trial leaves the gripper where it failed; let a dropped object come to rest before
-        // judging whether it moved.
-        if outcome.1.is_some() {
-            self.hold(0.3);
+        // A failed trial leaves the gripper where it failed. Its outcome is known; the object is let come
+        // to rest before the record describes it only when asked for (TrialSettings::run_to_end).
+        let failed = outcome.1.is_some();
+        if failed && s.run_to_end {
+            self.hold(FAILURE_REST_S);
         }
         // How far the object ended from its mark (the reference pose without the placement's scatter).
         let pose = self.scene.object_pose();
         let displacement_m = (pose.translation - self.mark.translation).length();
         let rotation_rad = pose.rotation.angle_between(self.mark.rotation);
         self.sample();
-        TrialRecord {
-            success: outcome.1.is_none(),
+        let record = TrialRecord {
+            success: !failed,
             stage: outcome.0,
             reason: outcome.1,
             executed_x_m: self.executed.x_m,
@@ -315,14 +323,23 @@ impl<'a> Pick<'a> {
             lowest_object_m: self.lowest_object_m,
             rest_bottom_m: self.scene.object_bottom_m(),
             max_finger_drift_m: self.max_finger_drift_m,
-            poses: self.frames,
+            poses: None,
+        };
+        // An animation shows a dropped object land; the record, taken above, is the same recorded or not.
+        if failed && !s.run_to_end && self.frames.is_some() {
+            self.hold(FAILURE_REST_S);
         }
+        TrialRecord { poses: self.frames, ..record }
     }
 
-    /// Still gripping (fingers not closed) with the object off the table.
+    /// Still gripping (fingers not shut) with the object off the table.
     fn held(&self) -> bool {
-        self.scene.gripper.gap_m(&self.scene.world) >= self.scene.gripper.closed_gap_m()
-            && self.scene.object_bottom_m() > LIFTED_CLEARANCE_M
+        !self.shut() && self.scene.object_bottom_m() > LIFTED_CLEARANCE_M
+    }
+
+    /// The fingers have closed past Ein's threshold: nothing is between them.
+    fn shut(&self) -> bool {
+        self.scene.gripper.gap_m(&self.scene.world) < self.scene.gripper.closed_gap_m()
     }
 
     /// One step of the trial's timestep.
@@ -346,10 +363,22 @@ impl<'a> Pick<'a> {
     }
 
     fn follow(&mut self, m: Move) {
+        self.follow_unless(m, |_| false);
+    }
+
+    /// Follows `m`, and stops after the first step at which the outcome `decided` holds, unless the trial
+    /// runs to its end ([`TrialSettings::run_to_end`]); true if it stopped. `decided` must be a state the
+    /// rest of the move cannot undo, so that stopping keeps the outcome of the whole move: the steps up to
+    /// the stop are the same either way.
+    fn follow_unless(&mut self, m: Move, decided: fn(&Self) -> bool) -> bool {
         let n = m.steps(self.settings.timestep_s);
         for i in 1..=n {
             self.step(m.at(i as f32 * m.duration_s / n as f32));
+            if !self.settings.run_to_end && decided(self) {
+                return true;
+            }
         }
+        false
     }
 
     /// Follows `m` until the gripper presses down on something; true if it stopped on contact.
@@ -378,6 +407,11 @@ impl<'a> Pick<'a> {
 
     fn hold(&mut self, duration_s: f32) {
         self.follow(Move::hold(self.palm, duration_s));
+    }
+
+    /// [`Self::hold`] that stops once `decided` holds ([`Self::follow_unless`]); true if it stopped.
+    fn hold_unless(&mut self, duration_s: f32, decided: fn(&Self) -> bool) -> bool {
+        self.follow_unless(Move::hold(self.palm, duration_s), decided)
     }
 
     /// Updates the health figures and records a pose frame if asked for.

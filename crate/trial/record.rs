@@ -103,23 +103,32 @@ pub struct TrialRecord {
     pub executed_y_m: f32,
     /// Closing direction of the executed pose, radians from +x.
     pub executed_closing_rad: f32,
-    /// Finger gap when the close finished, metres.
+    /// Finger gap when the close finished, metres (on a miss, when the fingers shut: the trial stops
+    /// there unless it runs to its end, `TrialSettings::run_to_end`).
     pub grip_gap_m: f32,
-    /// How far the object's frame ended from its reference position, metres.
+    /// How far the object's frame ended from its reference position, metres. "Ended": where the trial
+    /// ended. A failed trial ends when its outcome is known (the object may still be falling) unless it
+    /// runs to its end (`TrialSettings::run_to_end`); then the object has come to rest. Recording poses
+    /// does not change the record.
     pub displacement_m: f32,
-    /// Angle between the object's final and reference orientation, radians.
+    /// Angle between the object's final and reference orientation, radians (final as in
+    /// [`Self::displacement_m`]).
     pub rotation_rad: f32,
     /// The object was moved or knocked over and must be put back in its reference pose before the next
-    /// pick on a real robot (the simulation always starts from the reference pose).
+    /// pick on a real robot (the simulation always starts from the reference pose). Judged from
+    /// [`Self::displacement_m`] and [`Self::rotation_rad`], so for a failure only at rest when the trial ran
+    /// to its end.
     pub needs_reset: bool,
-    /// Simulated time of the whole trial, seconds.
+    /// Simulated time of the whole trial, seconds: up to the moment its outcome was known, unless it ran
+    /// to its end.
     pub simulated_s: f32,
     /// Lowest point the object reached during the trial (sampled at the pose rate), metres above the
     /// table top. Negative values are contact penetration; a dropped object's impact can briefly reach
     /// about a centimetre (the soak test bounds it); the 10 cm table is never crossed.
     pub lowest_object_m: f32,
     /// Lowest point of the object at the end of the trial, metres above the table top (at rest: about
-    /// zero, never below a millimetre or two of contact penetration).
+    /// zero, never below a millimetre or two of contact penetration; a failure that stopped early may
+    /// leave it in the air).
     pub rest_bottom_m: f32,
     /// Largest distance a finger strayed from its joint axis (sampled), metres: a few tenths of a
     /// millimetre in a healthy trial, large if the joints exploded.

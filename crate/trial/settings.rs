@@ -87,6 +87,16 @@ pub struct TrialSettings {
     /// Range `[lo, hi]` of the rubber pads' friction coefficient, drawn uniformly per pick
     /// ([`PAD_FRICTION_RANGE`]; `[0.7, 0.7]` fixes it at [`crate::objects::Material::rubber_pad_friction`]).
     pub pad_friction_range: [f32; 2],
+    /// Run every stage to its end, and let the object come to rest after a failure, as the trial did
+    /// before it stopped early (`false` by default). A trial stops as soon as its outcome is certain: the
+    /// close once the fingers have shut on nothing, the lift and the shake once the fingers have shut
+    /// (the object is out of them), and a failed trial ends there. The outcome (success, stage, reason)
+    /// is the same either way (tests/physics_trial.rs); the record's end-of-trial figures
+    /// (`displacement_m`, `rotation_rad`, `needs_reset`, `rest_bottom_m`, `simulated_s`) describe the
+    /// object where the trial ended, so set this for them to describe it at rest after every stage has
+    /// run. A trial that records poses rests a dropped object after its record is taken, so an animation
+    /// shows the drop land and the record is the same recorded or not.
+    pub run_to_end: bool,
 }
 
 /// The servo's error at an object the scan does not see at all, as a multiple of its base error minus one:
@@ -133,6 +143,7 @@ impl Default for TrialSettings {
             placement_noise_rad: PLACEMENT_NOISE_RAD,
             settle_s: SETTLE_S,
             pad_friction_range: PAD_FRICTION_RANGE,
+            run_to_end: false,
         }
     }
 }
