@@ -18,4 +18,5 @@ mod oracle_maps;
 mod perception_cli;
 mod physics_behaviour;
 mod physics_soak;
+mod shard_cli;
 mod usage_cli;

@@ -46,6 +46,9 @@ pub enum Command {
     Oracle(super::oracle::Args),
     /// Every algorithm through the Table 1 protocol on the oracle maps (no physics), many seeds per object.
     OracleBandit(super::oracle_bandit::Args),
+    /// Put the parts of a run split with `--shard K/N` (oracle, table1) back together: writes what the
+    /// whole run writes.
+    Merge(super::shard::MergeArgs),
 }
 
 pub fn run(command: Command) -> Result<(), CliError> {
@@ -60,5 +63,6 @@ pub fn run(command: Command) -> Result<(), CliError> {
         Command::Pick(args) => super::pick::run(args),
         Command::Oracle(args) => super::oracle::run(args),
         Command::OracleBandit(args) => super::oracle_bandit::run(args),
+        Command::Merge(args) => super::shard::run(args),
     }
 }

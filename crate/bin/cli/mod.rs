@@ -7,6 +7,7 @@ pub mod args;
 pub mod error;
 pub mod output;
 pub mod progress;
+pub mod shard;
 
 // One module per subcommand.
 pub mod compare;

@@ -32,11 +32,23 @@ pub struct Provenance {
 
 impl Provenance {
     pub fn new(command: &'static str, seeds: Vec<u64>, params: Option<Params>, settings: serde_json::Value) -> Self {
+        Provenance::of_run(command, super::shard::this_run_arguments(), seeds, params, settings)
+    }
+
+    /// The provenance of the run with the command line `arguments` (after the program name): this
+    /// process's, or the whole run a merge of its parts stands for (`cli/shard.rs`).
+    pub fn of_run(
+        command: &'static str,
+        arguments: Vec<String>,
+        seeds: Vec<u64>,
+        params: Option<Params>,
+        settings: serde_json::Value,
+    ) -> Self {
         Provenance {
             program: env!("CARGO_PKG_NAME"),
             version: env!("CARGO_PKG_VERSION"),
             command,
-            arguments: std::env::args().skip(1).collect(),
+            arguments,
             seeds,
             params,
             settings,

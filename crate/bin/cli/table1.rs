@@ -2,12 +2,16 @@
 //! (seed, object) in parallel, with the paper's numbers beside the simulated ones and, over several seeds,
 //! every rate as a mean with its 95 % interval.
 
+use std::ops::Range;
 use std::path::PathBuf;
 
-use grasp_bandit::bandit::Algorithm;
-use grasp_bandit::evaluation::{evaluate_object, Block, PaperCounts, Table1, Table1OverSeeds, MARGINAL_TOLERANCE};
+use grasp_bandit::bandit::{Algorithm, Params};
+use grasp_bandit::evaluation::{
+    evaluate_object, Block, ObjectResult, PaperCounts, Table1, Table1OverSeeds, MARGINAL_TOLERANCE,
+};
+use grasp_bandit::objects::ObjectSpec;
 use grasp_bandit::session::SessionConfig;
-use grasp_bandit::trial::Count;
+use grasp_bandit::trial::{Count, TrialSettings};
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -15,6 +19,7 @@ use super::args::{algorithm_parser, ObjectsArg, ParamsArgs, SeedsArg, TrialArg};
 use super::error::CliError;
 use super::output::{mean_interval, print, settings_json, Document, OutputFile, Provenance};
 use super::progress;
+use super::shard::{self, Merged, ShardArgs};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -35,6 +40,8 @@ pub struct Args {
     trial: TrialArg,
     #[command(flatten)]
     params: ParamsArgs,
+    #[command(flatten)]
+    shard: ShardArgs,
 }
 
 /// The JSON body (docs/cli.md, `table1`). The top-level Table 1 fields are the first seed's, which makes a
@@ -48,40 +55,91 @@ struct Table1Runs<'a> {
 }
 
 pub fn run(args: Args) -> Result<(), CliError> {
-    let params = args.params.params()?;
-    let trial = args.trial.settings();
-    let seeds = args.seeds.seeds();
-    let chosen = args.objects.select()?;
+    let plan = Plan::new(&args)?;
+    if let (Some(shard), Some(part)) = (args.shard.shard, &args.shard.part) {
+        return shard::run_part(shard, part, plan.jobs().len(), |range| plan.evaluate(range));
+    }
     let out = OutputFile::open_optional(args.out.as_deref())?;
-    let configs: Vec<SessionConfig> = seeds
-        .iter()
-        .map(|&seed| SessionConfig { algorithm: args.algorithm, seed, params, trial, ..SessionConfig::default() })
-        .collect();
-    // Each row depends only on (object, config), so the parallel run equals the library's sequential
-    // `evaluation::table1` seed by seed.
-    let jobs: Vec<(&SessionConfig, usize)> =
-        configs.iter().flat_map(|c| (0..chosen.len()).map(move |o| (c, o))).collect();
-    let bar = progress::bar(jobs.len(), "object runs");
-    let rows = jobs
-        .par_iter()
-        .map(|&(config, o)| {
-            let row = evaluate_object(&chosen[o], config);
-            bar.inc(1);
-            row
-        })
-        .collect::<Result<Vec<_>, _>>()?;
-    bar.finish_and_clear();
+    let rows = plan.evaluate(0..plan.jobs().len())?;
+    finish(&args, &plan, shard::this_run_arguments(), rows, out)
+}
+
+/// Prints and writes what the whole run of a table1 split with `--shard` does, from its merged parts.
+pub fn finish_merged(args: Args, merged: Merged<ObjectResult>) -> Result<(), CliError> {
+    let plan = Plan::new(&args)?;
+    if merged.values.len() != plan.jobs().len() {
+        let (got, want) = (merged.values.len(), plan.jobs().len());
+        return Err(CliError::input(format!("the parts hold {got} object runs, the run has {want}")));
+    }
+    let out = OutputFile::open_optional(args.out.as_deref())?;
+    finish(&args, &plan, merged.arguments, merged.values, out)
+}
+
+/// A run's work: one session config per seed, and every (seed, object) pair, seed by seed.
+struct Plan {
+    params: Params,
+    trial: TrialSettings,
+    seeds: Vec<u64>,
+    chosen: Vec<ObjectSpec>,
+    configs: Vec<SessionConfig>,
+}
+
+impl Plan {
+    fn new(args: &Args) -> Result<Plan, CliError> {
+        let params = args.params.params()?;
+        let trial = args.trial.settings();
+        let seeds = args.seeds.seeds();
+        let chosen = args.objects.select()?;
+        let configs = seeds
+            .iter()
+            .map(|&seed| SessionConfig { algorithm: args.algorithm, seed, params, trial, ..SessionConfig::default() })
+            .collect();
+        Ok(Plan { params, trial, seeds, chosen, configs })
+    }
+
+    /// The (config, object) pairs, seed by seed.
+    fn jobs(&self) -> Vec<(&SessionConfig, usize)> {
+        self.configs.iter().flat_map(|c| (0..self.chosen.len()).map(move |o| (c, o))).collect()
+    }
+
+    /// The rows of the jobs `range`, in order, on all cores. Each row depends only on (object, config),
+    /// so the parallel run equals the library's sequential `evaluation::table1` seed by seed.
+    fn evaluate(&self, range: Range<usize>) -> Result<Vec<ObjectResult>, CliError> {
+        let jobs = &self.jobs()[range];
+        let bar = progress::bar(jobs.len(), "object runs");
+        let rows = jobs
+            .par_iter()
+            .map(|&(config, o)| {
+                let row = evaluate_object(&self.chosen[o], config);
+                bar.inc(1);
+                row
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        bar.finish_and_clear();
+        Ok(rows)
+    }
+}
+
+/// The tables from every job's row, printed and written as the run with the command line `arguments`.
+fn finish(
+    args: &Args,
+    plan: &Plan,
+    arguments: Vec<String>,
+    rows: Vec<ObjectResult>,
+    out: Option<OutputFile>,
+) -> Result<(), CliError> {
     let mut rows = rows.into_iter();
+    let n = plan.chosen.len();
     let tables: Vec<Table1> =
-        configs.iter().map(|c| Table1::from_rows(c, rows.by_ref().take(chosen.len()).collect())).collect();
+        plan.configs.iter().map(|c| Table1::from_rows(c, rows.by_ref().take(n).collect())).collect();
     let over_seeds = Table1OverSeeds::new(&tables).ok_or_else(|| CliError::input("no seeds to run"))?;
 
     let settings = serde_json::json!({
         "algorithm": args.algorithm,
-        "objects": chosen.iter().map(|o| o.id.as_str()).collect::<Vec<_>>(),
-        "trial": settings_json(&trial)?,
+        "objects": plan.chosen.iter().map(|o| o.id.as_str()).collect::<Vec<_>>(),
+        "trial": settings_json(&plan.trial)?,
     });
-    let produced_by = Provenance::new("table1", seeds, Some(params), settings);
+    let produced_by = Provenance::of_run("table1", arguments, plan.seeds.clone(), Some(plan.params), settings);
     let body = Table1Runs { first: &tables[0], runs: &tables, over_seeds: &over_seeds };
     let json = Document::new(produced_by, &body).pretty()?;
     if let Some(out) = out {
