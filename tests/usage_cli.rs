@@ -12,8 +12,8 @@ use grasp_bandit::bandit::{Algorithm, OutcomeKind};
 use grasp_bandit::study::Family;
 use grasp_bandit::trial::{FailureReason, Stage};
 
-const SUBCOMMANDS: [&str; 10] =
-    ["objects", "policy", "replay", "scan", "study", "table1", "compare", "pick", "oracle", "oracle-bandit"];
+const SUBCOMMANDS: [&str; 11] =
+    ["objects", "policy", "replay", "scan", "study", "table1", "compare", "pick", "oracle", "oracle-bandit", "merge"];
 
 fn stdout(output: &std::process::Output) -> String {
     String::from_utf8(output.stdout.clone()).unwrap()
