@@ -81,8 +81,10 @@ pub fn physics_world(settings: &SceneSettings) -> PhysicsWorld {
     // round salt shaker held by its flat handle twisted out in 6 of 6 picks, and held in 6 of 6 with twice
     // the iterations); the twist constraint holds it at 6 and at 4 substeps.
     p.friction_model = FrictionModel::Simplified;
-    // CCD stays at rapier's default (one substep, fast bodies vs. fixed colliders only): fingers move at
-    // 0.1 m/s and the object falls at most a few tenths of a metre, far below tunnelling speed at 240 Hz;
-    // CCD on the fingers measured no difference.
+    // CCD off world-wide (`max_ccd_substeps = 0`): fingers move at 0.1 m/s and the object falls at most a
+    // few tenths of a metre, far below tunnelling speed at 240 Hz, so rapier's default (fast bodies swept
+    // against fixed colliders) never acted, yet it tested every dynamic body for speed every step.
+    // Measured: no record changed (golden set, catalog picks, oracle sample arms); docs/benchmarks.md.
+    p.max_ccd_substeps = 0;
     world
 }
