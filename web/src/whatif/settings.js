@@ -29,10 +29,13 @@ export function isDefault(row, value) {
 }
 
 /**
- * `text` (a field's value) as the setting's value: a number for a numeric row, the name for a row of names.
+ * `text` (a field's value) as the setting's value: a number for a numeric row, a boolean for a switch, the name
+ * for a row of names.
  * A field left empty or not a number is given to the core as written, so that its refusal names the field.
  */
 export function parseValue(row, text) {
+  // A switch's choice is the text of `true` or `false`; the core takes the boolean.
+  if (typeof row.default === 'boolean') return text === 'true' ? true : text === 'false' ? false : text;
   if (typeof row.default !== 'number') return text;
   const t = String(text).trim();
   return t !== '' && Number.isFinite(Number(t)) ? Number(t) : t;
