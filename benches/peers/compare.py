@@ -10,14 +10,23 @@ finished process (wait4), its wall time the clock around it. Per round:
 and the ratio ours / MuJoCo's within the round, so that a change in the machine's speed during the runs
 moves both sides of a pair alike. It prints the medians (and min-max) over the rounds after a warm-up
 round. The simulated seconds of our trials come from `examples/trial_cost.rs` run on the same trials (a pick
-record's `simulated_s`), the yardstick's from its own output.
+record's `simulated_s`), the yardstick's from its own output; both count from the gripper's arrival over
+the object (the object's settle before it is in neither). It prints how each side's trials ended and warns
+when the two sides' simulated seconds per trial differ by more than 5 %: then they do not do the same work
+(e.g. a build of ours from before the early exit against the yardstick's early exit: --mujoco-run-to-end).
+
+Cases: by default the whiteout at arm 882 on both sides (a success; --mujoco-object box: against the
+yardstick's box, which under MuJoCo's default solver loses 2 of 30, one in the lift and one in the shake,
+since the pads' friction is drawn per pick); --case failed is the triangle block at arm 880 on both sides, closing across its 45-degree roof
+faces, which pinch it out of the pads in the lift (a failure, ended by the early exit).
 
 Usage (from the repository root, after
 `cargo build --release --features cli --bin grasp-bandit --example trial_cost` and the venv of
 benches/peers/README.md):
 
-    benches/peers/.venv/bin/python benches/peers/compare.py [--rounds 7] [--trials 30]
-        [--object whiteout] [--arm 882] [--seed 1] [--mujoco-object box] [--solver default] [--json]
+    benches/peers/.venv/bin/python benches/peers/compare.py [--rounds 7] [--trials 30] [--case failed]
+        [--object whiteout] [--arm 882] [--seed 1] [--mujoco-object box] [--solver default]
+        [--mujoco-run-to-end] [--json]
 """
 
 import argparse
@@ -57,17 +66,33 @@ def spread(values):
     return statistics.median(values), min(values), max(values)
 
 
+# The yardstick's objects (mujoco_trial.py OBJECTS), and the cases whose defaults --case sets.
+MUJOCO_OBJECTS = ["box", "triangle-block", "whiteout"]
+CASES = {
+    "success": {"object": "whiteout", "arm": 882, "mujoco_object": "whiteout"},
+    "failed": {"object": "triangle-block", "arm": 880, "mujoco_object": "triangle-block"},
+}
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--rounds", type=int, default=7, help="counted rounds (after one warm-up round)")
     ap.add_argument("--trials", type=int, default=30)
-    ap.add_argument("--object", default="whiteout", help="our object id")
-    ap.add_argument("--arm", type=int, default=882)
+    ap.add_argument("--case", default="success", choices=sorted(CASES),
+                    help="the defaults of --object, --arm and --mujoco-object: success (the whiteout 882 on both "
+                         "sides), failed (the triangle block 880 on both sides)")
+    ap.add_argument("--object", help="our object id (default: the case's)")
+    ap.add_argument("--arm", type=int, help="the arm (default: the case's)")
     ap.add_argument("--seed", type=int, default=1)
-    ap.add_argument("--mujoco-object", default="box", choices=["box", "whiteout"])
+    ap.add_argument("--mujoco-object", choices=MUJOCO_OBJECTS, help="the yardstick's object (default: the case's)")
     ap.add_argument("--solver", default="default", choices=["default", "grasp"])
+    ap.add_argument("--mujoco-run-to-end", action="store_true",
+                    help="the yardstick without the early exit (against a build of ours from before it)")
     ap.add_argument("--json", action="store_true", help="print the figures as one JSON object")
     args = ap.parse_args()
+    for key, value in CASES[args.case].items():
+        if getattr(args, key) is None:
+            setattr(args, key, value)
 
     release = target_dir() / "release"
     cli, trial_cost = release / "grasp-bandit", release / "examples" / "trial_cost"
@@ -78,17 +103,18 @@ def main():
     def ours(n):
         return [cli, "pick", "--object", args.object, "--arm", str(args.arm), "--seed", str(args.seed), "--trials", str(n)]
 
-    # The whiteout in MuJoCo grips at the height our scan gives the cell (the 1 cm model, as our trial does);
-    # the box, which has no scan of its own, at 4 cm below its true top.
+    # An object of the catalog grips in MuJoCo at the height our scan gives the cell (the 1 cm model, as our
+    # trial does); the box, which has no scan of its own, at 4 cm below its true top.
     height = []
-    if args.mujoco_object == "whiteout":
-        scan = json.loads(timed([cli, "scan", "--object", "whiteout", "--seed", str(args.seed), "--json"])[2])
+    if args.mujoco_object != "box":
+        scan = json.loads(timed([cli, "scan", "--object", args.mujoco_object, "--seed", str(args.seed), "--json"])[2])
         cell, _ = divmod(args.arm, 4)
         height = ["--model-height-m", repr(scan["depth"][cell // 21][cell % 21])]
 
     def mujoco(n):
         return [sys.executable, HERE / "mujoco_trial.py", "--trials", str(n), "--object", args.mujoco_object,
-                "--solver", args.solver, "--arm", str(args.arm), "--seed", str(args.seed), *height]
+                "--solver", args.solver, "--arm", str(args.arm), "--seed", str(args.seed), *height,
+                *(["--run-to-end"] if args.mujoco_run_to_end else [])]
 
     # What each side simulates (and whether it holds the object), from the same trials.
     line = timed([trial_cost, args.object, str(args.arm), str(args.seed), str(args.trials)])[2]
@@ -96,8 +122,15 @@ def main():
     if not m:
         sys.exit(f"unexpected trial_cost output: {line}")
     our_successes, our_sim_s = int(m.group(1)), float(m.group(2)) * args.trials
+    failed = re.search(r"failures: (.*)", line)
+    our_failures = dict((k, int(n)) for k, n in (e.rsplit(": ", 1) for e in failed.group(1).split(", "))) if failed else {}
     theirs = json.loads(timed(mujoco(args.trials))[2])
     their_sim_s = theirs["simulated_s"]
+    same_work = our_sim_s / their_sim_s if their_sim_s else float("nan")
+    warning = None
+    if not 0.95 <= same_work <= 1.05:
+        warning = (f"warning: ours simulates {our_sim_s / args.trials:.3f} s a trial, the yardstick "
+                   f"{their_sim_s / args.trials:.3f} s: not the same work (x{same_work:.2f})")
 
     rows = {"ours": [], "ours0": [], "mujoco": [], "mujoco0": []}
     for round_ in range(args.rounds + 1):
@@ -125,6 +158,7 @@ def main():
         "ours": {
             "command": " ".join(map(str, ours(args.trials)[1:])),
             "successes": our_successes,
+            "failures": our_failures,
             "simulated_s_per_trial": our_sim_s / args.trials,
             "cpu_s": spread(cpu["ours"]),
             "wall_s": spread(wall["ours"]),
@@ -136,16 +170,21 @@ def main():
             "engine": theirs["engine"],
             "successes": theirs["successes"],
             "held_through_shake": theirs["held_through_shake"],
+            "failures": theirs["failures"],
+            "run_to_end": theirs["run_to_end"],
             "simulated_s_per_trial": their_sim_s / args.trials,
             "cpu_s": spread(cpu["mujoco"]),
             "wall_s": spread(wall["mujoco"]),
             "startup_cpu_s": spread(cpu["mujoco0"]),
             "ms_per_simulated_s": spread(theirs_ms),
         },
+        "simulated_s_ours_to_mujoco": same_work,
         "ratio_ours_to_mujoco": spread(ratio),
     }
     if args.json:
         print(json.dumps(report, indent=1))
+        if warning:
+            print(warning, file=sys.stderr)
         return
     print(f"{args.rounds} rounds after a warm-up, {args.trials} trials a run, load average {load[0]:.2f} "
           f"{load[1]:.2f} {load[2]:.2f}; median [min, max] over the rounds")
@@ -157,8 +196,14 @@ def main():
               f"{f(r['startup_cpu_s'], 3):>22} {f(r['ms_per_simulated_s'], 2):>22}")
     q = report["ratio_ours_to_mujoco"]
     print(f"ours / MuJoCo per simulated second, pair by pair: {q[0]:.2f} [{q[1]:.2f}, {q[2]:.2f}]")
+    ends = lambda failures: ", ".join(f"{k}: {n}" for k, n in failures.items()) or "none"
+    print(f"failures: ours {ends(our_failures)}; mujoco {ends(theirs['failures'])} "
+          f"(held through the shake: {theirs['held_through_shake']}); simulated s ours / mujoco x{same_work:.3f}")
     print(f"  ours:   {report['ours']['command']}")
     print(f"  mujoco: {report['mujoco']['command']} ({theirs['engine']})")
+    if warning:
+        sys.stdout.flush()
+        print(warning, file=sys.stderr)
 
 
 if __name__ == "__main__":
