@@ -13,7 +13,9 @@ Scene (crate/scene/, crate/objects/):
           with the cap's mass); --object whiteout: that body at 30 g and its 24 mm x 25 mm cylinder cap of
           5 g (objects/household.rs); --object triangle-block: the wooden unit-block triangle of 58 g lying
           on its 98.8 x 34.9 mm face, a prism along y with 45-degree roof faces, 49.4 mm tall, as a convex
-          mesh of its six corners (objects/toys.rs)
+          mesh of its six corners (objects/toys.rs); --object garlic-press: the zinc press of 365 g lying on
+          its back along x, hinge, chamber, plunger and head as boxes and the two closed rubber-covered
+          handles as hulls of their elliptical end sections (objects/kitchen.rs)
   palm    the electric gripper base, a 100 x 58 x 58 mm box whose underside is 69.5 mm above the
           fingertips (scene/gripper.rs); kinematic: each step its pose and velocity are set to the planned move's
   fingers Rethink's standard narrow fingers in slot 1 with the basic soft tip: a 7 x 16 x 37 mm rubber pad
@@ -25,7 +27,7 @@ Scene (crate/scene/, crate/objects/):
           contact hook sets it for every material: scene/contact.rs); plate or palm-object the part's own
           coefficient (the plates' and palm's 1.0 under the Min rule: scene/gripper.rs), object-table the
           mean of the part's and the table's 0.45 (rapier's Average rule: scene/table.rs); the parts'
-          coefficients plastic 0.3, wood 0.45 (objects/material.rs)
+          coefficients plastic 0.3, wood 0.45, metal 0.5, rubber 0.8 (objects/material.rs)
   step    1/240 s (scene/world.rs)
 
 Schedule (crate/trial/pick.rs `pick`, `Pick::new` and `Pick::run`; defaults of trial/settings.rs):
@@ -64,7 +66,7 @@ The model height (what the grasp height is measured from) is --model-height-m: t
 scan` gives the arm's cell (the whiteout's centre cell: 81.6 mm, where the cap's top is at 85 mm). Without
 it, the object's true top under the cell's centre in its reference pose (a ray).
 
-Usage: mujoco_trial.py [--trials N] [--arm A] [--seed S] [--object box|whiteout|triangle-block]
+Usage: mujoco_trial.py [--trials N] [--arm A] [--seed S] [--object box|whiteout|triangle-block|garlic-press]
                        [--solver default|grasp] [--model-height-m H] [--run-to-end] [--records] [--step-share]
 --trials 0 compiles the model and exits (the start-up to subtract). Prints one JSON line.
 """
