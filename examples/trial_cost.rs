@@ -14,7 +14,9 @@
 //! defaults).
 //!
 //! Prints one line: trials, successes, simulated seconds per trial, milliseconds per trial in process and
-//! simulated seconds per wall second, then how the failures ended (stage/reason: count). With `--stages`,
+//! simulated seconds per wall second, then the model height the grasp height is measured from (the scan's
+//! at the cell, metres: what `benches/peers/compare.py` gives the MuJoCo yardstick), then how the
+//! failures ended (stage/reason: count). With `--stages`,
 //! a line per stage of the pick: its share of the stepping time, its simulated seconds, microseconds per
 //! world step and milliseconds per simulated second (each step timed from the end of the one before, so
 //! our per-step work is included, and the scene's build counts to the first step of the descent). With
@@ -92,6 +94,7 @@ fn main() {
         1e3 * wall_s / n,
         simulated_s / wall_s
     );
+    println!("  model height at the cell: {height_m} m");
     let mut ends = BTreeMap::<String, usize>::new();
     for r in records.iter().filter(|r| !r.success) {
         let reason = r.reason.map_or("none", |f| f.name());

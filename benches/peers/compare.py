@@ -96,24 +96,22 @@ def measure(case, args, cli, trial_cost):
         return [cli, "pick", "--object", case["object"], "--arm", str(case["arm"]), "--seed", str(args.seed),
                 "--trials", str(n)]
 
-    # An object of the catalog grips in MuJoCo at the height our scan gives the cell (the 1 cm model, as our
-    # trial does); the box, which has no scan of its own, at 4 cm below its true top.
-    height = []
-    if case["mujoco_object"] != "box":
-        scan = json.loads(timed([cli, "scan", "--object", case["mujoco_object"], "--seed", str(args.seed), "--json"])[2])
-        cell, _ = divmod(case["arm"], 4)
-        height = ["--model-height-m", repr(scan["depth"][cell // 21][cell % 21])]
+    # What each side simulates (and whether it holds the object), from the same trials, and the model height
+    # our trials grip from (the scan a session with the seed makes: `pick`'s).
+    line = timed([trial_cost, case["object"], str(case["arm"]), str(args.seed), str(case["trials"])])[2]
+    m = re.search(r"(\d+) successes, ([0-9.]+) simulated s per trial", line)
+    model = re.search(r"model height at the cell: (\S+) m", line)
+    if not m or not model:
+        sys.exit(f"unexpected trial_cost output: {line}")
+    # An object of the catalog grips in MuJoCo at that height, as ours does; the box, which is not in the
+    # catalog, at 4 cm below its true top.
+    height = [] if case["mujoco_object"] == "box" else ["--model-height-m", model.group(1)]
 
     def mujoco(n):
         return [sys.executable, HERE / "mujoco_trial.py", "--trials", str(n), "--object", case["mujoco_object"],
                 "--solver", args.solver, "--arm", str(case["arm"]), "--seed", str(args.seed), *height,
                 *(["--run-to-end"] if args.mujoco_run_to_end else [])]
 
-    # What each side simulates (and whether it holds the object), from the same trials.
-    line = timed([trial_cost, case["object"], str(case["arm"]), str(args.seed), str(case["trials"])])[2]
-    m = re.search(r"(\d+) successes, ([0-9.]+) simulated s per trial", line)
-    if not m:
-        sys.exit(f"unexpected trial_cost output: {line}")
     our_successes, our_sim_s = int(m.group(1)), float(m.group(2)) * case["trials"]
     our_failures = parse_failures(line)
     theirs = json.loads(timed(mujoco(case["trials"]))[2])
