@@ -13,9 +13,9 @@
 //! The optional argument after TRIALS is a JSON object of trial settings (fields left out keep their
 //! defaults).
 //!
-//! Prints one line: trials, successes, simulated seconds per trial, milliseconds per trial in process and
-//! simulated seconds per wall second, then the model height the grasp height is measured from (the scan's
-//! at the cell, metres: what `benches/peers/compare.py` gives the MuJoCo yardstick), then how the
+//! Prints a line of trials, successes, simulated seconds per trial, milliseconds per trial in process and
+//! simulated seconds per wall second; a line with the model height the grasp height is measured from (the
+//! scan's at the cell, metres: what `benches/peers/compare.py` passes to its yardstick); then how the
 //! failures ended (stage/reason: count). With `--stages`,
 //! a line per stage of the pick: its share of the stepping time, its simulated seconds, microseconds per
 //! world step and milliseconds per simulated second (each step timed from the end of the one before, so
