@@ -118,3 +118,23 @@ fn check_picks_are_the_trials_their_seeds_give_alone() {
     assert!(successes > 0 && successes < picks, "a grasp that sometimes holds: {successes} of {picks}");
     assert_eq!(session.check_arm(arm, picks, CheckRound::Marginal).unwrap(), Count { successes, picks });
 }
+
+/// `next_arm` shows the arm the next step pulls, for every algorithm (Thompson draws its choice: asking
+/// twice must not draw again), and `None` once the search has ended.
+#[wasm_bindgen_test(unsupported = test)]
+fn next_arm_is_the_arm_the_next_step_pulls() {
+    for algorithm in [Algorithm::Pcb, Algorithm::Thompson, Algorithm::Hdoc] {
+        let mut session = LearningSession::new(SessionConfig { algorithm, ..config("ruler", 5) }).unwrap();
+        for _ in 0..6 {
+            let shown = session.next_arm();
+            assert_eq!(session.next_arm(), shown, "{algorithm:?}: asking twice");
+            match session.step(false).unwrap() {
+                Some(event) => assert_eq!(Some(event.arm), shown, "{algorithm:?}"),
+                None => {
+                    assert_eq!(shown, None, "{algorithm:?}: an arm shown after the decision");
+                    break;
+                }
+            }
+        }
+    }
+}

@@ -129,3 +129,103 @@ fn json_and_csv_carry_the_same_rows() {
         }
     }
 }
+
+/// The records of `args` run once as given and once with `--trial JSON` added (the JSON without
+/// `produced_by`, which names the arguments), and the `produced_by.settings.trial` of the second run.
+fn with_and_without(args: &[&str], trial: &str) -> (serde_json::Value, serde_json::Value, serde_json::Value) {
+    let plain = stdout_json(&grasp_bandit(args));
+    let mut changed_args = args.to_vec();
+    changed_args.extend(["--trial", trial]);
+    let changed = stdout_json(&grasp_bandit(&changed_args));
+    let (plain, _) = crate::cli_support::split_provenance(plain);
+    let (changed, produced_by) = crate::cli_support::split_provenance(changed);
+    (plain, changed, produced_by["settings"]["trial"].clone())
+}
+
+/// A 0.05 N squeeze (the default is 9 N) cannot hold the ruler: on every simulating command `--trial`
+/// reaches the picks, changes the records, and is named in `produced_by`.
+const WEAK: &str = r#"{"grip_force_n": 0.05}"#;
+
+#[test]
+fn trial_settings_change_pick_table1_and_compare() {
+    let pick = ["pick", "--object", "ruler", "--arm", "882", "--seed", "1", "--trials", "4", "--json"];
+    let (plain, weak, trial) = with_and_without(&pick, WEAK);
+    assert_ne!(plain["trials"], weak["trials"], "pick: a 0.05 N grip changed nothing");
+    assert!(plain["successes"].as_u64().unwrap() > weak["successes"].as_u64().unwrap());
+    assert_eq!(trial["grip_force_n"], 0.05);
+    // --trial-file reads the same object from a file.
+    let path = std::env::temp_dir().join(format!("grasp-bandit-trial-{}.json", std::process::id()));
+    std::fs::write(&path, WEAK).unwrap();
+    let mut from_file = pick.to_vec();
+    let path_text = path.to_str().unwrap();
+    from_file.extend(["--trial-file", path_text]);
+    let (file_records, _) = crate::cli_support::split_provenance(stdout_json(&grasp_bandit(&from_file)));
+    assert_eq!(file_records, weak, "--trial-file and --trial");
+    std::fs::remove_file(&path).unwrap();
+
+    let table1 = ["table1", "--objects", "ruler", "--seed", "1", "--json"];
+    let (plain, weak, trial) = with_and_without(&table1, WEAK);
+    assert_ne!(plain["objects"], weak["objects"], "table1: a 0.05 N grip changed nothing");
+    assert_eq!(trial["grip_force_n"], 0.05);
+
+    let compare = ["compare", "--algorithms", "pcb", "--objects", "ruler", "--seed", "1", "--json"];
+    let (plain, weak, trial) = with_and_without(&compare, WEAK);
+    assert_ne!(plain["rows"], weak["rows"], "compare: a 0.05 N grip changed nothing");
+    assert_eq!(trial["grip_force_n"], 0.05);
+}
+
+#[test]
+fn trial_settings_change_the_oracle_map() {
+    // The coarsest timestep keeps the two maps' 900 picks each quick; only the grip differs between them.
+    let dir = std::env::temp_dir().join(format!("grasp-bandit-oracle-trial-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let map = |name: &str, trial: &str| {
+        let path = dir.join(name);
+        let path_text = path.to_str().unwrap().to_owned();
+        let args = ["oracle", "--object", "ruler", "--trials-per-arm", "1", "--seed", "1", "--out", &path_text];
+        let mut args = args.to_vec();
+        args.extend(["--trial", trial]);
+        let out = grasp_bandit(&args);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        serde_json::from_str::<serde_json::Value>(&std::fs::read_to_string(&path).unwrap()).unwrap()
+    };
+    let coarse = map("coarse.json", r#"{"timestep_s": 0.016666668}"#);
+    let weak = map("weak.json", r#"{"timestep_s": 0.016666668, "grip_force_n": 0.05}"#);
+    std::fs::remove_dir_all(&dir).unwrap();
+    assert_ne!(coarse["rates"], weak["rates"], "oracle: a 0.05 N grip changed nothing");
+    assert_eq!(weak["produced_by"]["settings"]["trial"]["grip_force_n"], 0.05);
+    assert_eq!(coarse["produced_by"]["settings"]["trial"]["grip_force_n"], 9.0);
+}
+
+/// Mistakes a person makes are forgiven or answered with what was meant.
+#[test]
+fn object_ids_and_lists_forgive_and_suggest() {
+    use crate::cli_support::{assert_bad_input, assert_usage_error};
+    // Capitals, spaces around list items and underscores for hyphens name the same objects.
+    let exact = stdout_json(&grasp_bandit(&["scan", "--object", "garlic-press", "--seed", "2", "--json"]));
+    let loose = stdout_json(&grasp_bandit(&["scan", "--object", " Garlic_Press", "--seed", "2", "--json"]));
+    let (exact, _) = crate::cli_support::split_provenance(exact);
+    let (loose, _) = crate::cli_support::split_provenance(loose);
+    assert_eq!(exact, loose, "` Garlic_Press` is `garlic-press`");
+    let some = ["oracle-bandit", "--runs", "2", "--algorithms", "pcb", "--json", "--objects"];
+    let listed = |list: &str| {
+        let mut args = some.to_vec();
+        args.push(list);
+        let (body, _) = crate::cli_support::split_provenance(stdout_json(&grasp_bandit(&args)));
+        body
+    };
+    assert_eq!(listed("ruler,mug"), listed("Ruler, mug,"), "a list with spaces, capitals and a trailing comma");
+    // A typo gets the nearest id, not the list of 30.
+    let typo = grasp_bandit(&["pick", "--object", "rular", "--arm", "1"]);
+    assert_bad_input(&typo, "unknown object id `rular`; did you mean `ruler`?");
+    assert!(!String::from_utf8_lossy(&typo.stderr).contains("brush"), "no list of every id");
+    let far = grasp_bandit(&["pick", "--object", "teapot", "--arm", "1"]);
+    assert_bad_input(&far, "unknown object id `teapot`; `grasp-bandit objects` lists the ids");
+    // A wrong JSON type names its field, as the package does; a misspelt setting gets the nearest name.
+    let typed = grasp_bandit(&["table1", "--trial", r#"{"grip_force_n": "4.5"}"#]);
+    assert_usage_error(&typed, &[r#"grip_force_n must be a number, got "4.5""#]);
+    let pad = grasp_bandit(&["table1", "--trial", r#"{"pad": "soft"}"#]);
+    assert_usage_error(&pad, &[r#"pad must be one of "rubber", "hard_round", got "soft""#]);
+    let name = grasp_bandit(&["table1", "--trial", r#"{"grip_force": 4}"#]);
+    assert_usage_error(&name, &[r#"no trial setting "grip_force" (did you mean "grip_force_n"?)"#]);
+}

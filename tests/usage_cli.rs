@@ -152,7 +152,11 @@ fn pick_table_and_json_agree() {
     let (report, produced_by) = split_provenance(stdout_json(&grasp_bandit(&args)));
     assert_produced_by(&produced_by, &args);
     assert_eq!(produced_by["seeds"], serde_json::json!([1]));
-    assert_eq!(produced_by["settings"], serde_json::json!({"object": "brush", "arm": 733, "trials": 6}));
+    let trial = crate::cli_support::as_json(&grasp_bandit::trial::TrialSettings::default());
+    assert_eq!(
+        produced_by["settings"],
+        serde_json::json!({"object": "brush", "arm": 733, "trials": 6, "trial": trial})
+    );
     let table = stdout(&grasp_bandit(&args[..9]));
     let rows: Vec<&str> = table.lines().filter(|l| l.trim_start().starts_with("seed ")).collect();
     let trials = report["trials"].as_array().unwrap();
@@ -217,4 +221,50 @@ fn trial_settings_are_checked_before_any_pick() {
     assert_usage_error(&fast, &["trial setting `speed_ratio` = 1.6 is invalid: above 0 and at most 1"]);
     let junk = grasp_bandit_within(&["table1", "--trial", "rubber"], CHECK_LIMIT);
     assert_usage_error(&junk, &["--trial", "not a JSON object"]);
+}
+
+/// `--out FILE` on every command keeps exactly what it prints, as text and as JSON.
+#[test]
+fn out_keeps_what_every_command_prints() {
+    let dir = std::env::temp_dir().join(format!("grasp-bandit-out-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("out.txt");
+    let file_text = file.to_str().unwrap();
+    let replay = dir.join("replay.json");
+    // docs/cli.md's replay request.
+    let request = r#"{"algorithm": "pcb", "params": {"k": 0.7, "accept": 0.7, "reject": 0.95, "epsilon": 0.2,
+        "max_tries": 50}, "prior": [0.9, 0.8, 0.1], "outcomes": [[0], [1, 1, 1], []], "seed": 1}"#;
+    std::fs::write(&replay, request).unwrap();
+    let replay_text = replay.to_str().unwrap();
+    let commands: [&[&str]; 9] = [
+        &["objects"],
+        &["settings"],
+        &["policy", "--max-count", "3"],
+        &["replay", "--input", replay_text],
+        &["scan", "--object", "ruler", "--seed", "1"],
+        &["study", "--runs", "3"],
+        &["pick", "--object", "ruler", "--arm", "882", "--trials", "2"],
+        &["compare", "--algorithms", "pcb", "--objects", "ruler", "--seed", "1"],
+        &["oracle-bandit", "--runs", "2", "--algorithms", "pcb", "--objects", "ruler,mug", "--k", "0.8"],
+    ];
+    for command in commands {
+        for json in [false, true] {
+            let mut args = command.to_vec();
+            if json {
+                args.push("--json");
+            }
+            args.extend(["--out", file_text]);
+            let output = grasp_bandit(&args);
+            assert!(output.status.success(), "{args:?}: {}", String::from_utf8_lossy(&output.stderr));
+            assert_eq!(std::fs::read(&file).unwrap(), output.stdout, "{args:?}: the file is what was printed");
+            if json && command[0] == "oracle-bandit" {
+                // docs/cli.md promises oracle-bandit the bandit parameters.
+                let document: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+                assert_eq!(document["produced_by"]["params"]["k"], 0.8);
+                assert_eq!(document["config"]["params"]["k"], 0.8);
+            }
+            std::fs::remove_file(&file).unwrap();
+        }
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
 }

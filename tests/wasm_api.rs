@@ -117,12 +117,31 @@ fn every_entry_point_rejects_bad_input_and_the_module_still_works() {
         (wasm::scan("no-such-object".into(), num(1.0)).map(drop), "objectId must be one of \"brush\","),
         (wasm::scan(JsValue::UNDEFINED, num(1.0)).map(drop), "objectId must be a string, got undefined"),
         (wasm::scan("ruler".into(), num(0.5)).map(drop), "seed must be a whole number >= 0"),
-        (wasm::pick_trial("no-such-object".into(), num(0.0), num(1.0)).map(drop), "got \"no-such-object\""),
         (
-            wasm::pick_trial("ruler".into(), num(1764.0), num(1.0)).map(drop),
+            wasm::pick_trial("no-such-object".into(), num(0.0), num(1.0), JsValue::UNDEFINED).map(drop),
+            "got \"no-such-object\"",
+        ),
+        (
+            wasm::pick_trial("ruler".into(), num(1764.0), num(1.0), JsValue::UNDEFINED).map(drop),
             "arm must be a whole number from 0 to 1763",
         ),
-        (wasm::pick_many("ruler".into(), num(882.0), num(1.0), num(1.5)).map(drop), "trials must be a whole number"),
+        (
+            wasm::pick_many("ruler".into(), num(882.0), num(1.0), num(1.5), JsValue::UNDEFINED).map(drop),
+            "trials must be a whole number",
+        ),
+        // Partial trial settings: a wrong type or a refused value names its field, as the CLI's --trial does.
+        (
+            wasm::pick_many("ruler".into(), num(882.0), num(1.0), num(1.0), js(r#"{"grip_force_n": "4.5"}"#)).map(drop),
+            "trial.grip_force_n must be a number, got \"4.5\"",
+        ),
+        (
+            wasm::pick_trial("ruler".into(), num(882.0), num(1.0), js(r#"{"speed_ratio": 1.6}"#)).map(drop),
+            "trial.speed_ratio must be above 0 and at most 1, got 1.6",
+        ),
+        (
+            wasm::pick_trial("ruler".into(), num(882.0), num(1.0), js(r#"{"grip_force": 30}"#)).map(drop),
+            "trial has no field \"grip_force\"",
+        ),
         (wasm::object_spec("no-such-object".into()).map(drop), "id must be one of \"brush\","),
         (wasm::object_spec(JsValue::UNDEFINED).map(drop), "id must be a string, got undefined"),
     ];
@@ -186,4 +205,23 @@ fn a_session_runs_to_a_decision_with_per_arm_state() {
     assert_eq!(decision.arm, 0);
     assert_eq!(session.successes()[0], session.pulls());
     assert_eq!(session.failures(), vec![0, 0, 0]);
+}
+
+/// `pickMany`'s partial trial settings reach the trial: the records are the core's under the same settings
+/// (the defaults for the fields left out), and they differ from the default settings' records.
+#[wasm_bindgen_test]
+fn partial_trial_settings_change_the_picks() {
+    use grasp_bandit::grasp::GraspCell;
+    use grasp_bandit::trial::{PickReport, TrialSettings};
+    let many = |trial: JsValue| -> PickReport {
+        wasm::pick_many("ruler".into(), num(882.0), num(1.0), num(4.0), trial).unwrap().to_rust().unwrap()
+    };
+    let weak = many(js(r#"{"grip_force_n": 0.5}"#));
+    let default = many(JsValue::UNDEFINED);
+    assert_ne!(weak, default, "a 0.5 N grip changed nothing");
+    let object = grasp_bandit::objects::by_id("ruler").unwrap();
+    let grasp = GraspCell::from_arm(882).unwrap();
+    let height_m = grasp_bandit::session::perceived_height_m(&object, 1, grasp).unwrap();
+    let settings = TrialSettings { grip_force_n: 0.5, ..TrialSettings::default() };
+    assert_eq!(weak, grasp_bandit::trial::pick_many(&object, grasp, height_m, &settings, 1, 4).unwrap());
 }

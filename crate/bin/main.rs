@@ -8,7 +8,7 @@
 
 use std::process::ExitCode;
 
-use clap::Parser;
+use clap::{CommandFactory, FromArgMatches};
 
 mod cli;
 
@@ -18,7 +18,8 @@ use cli::command::{run, Cli};
 fn main() -> ExitCode {
     // On a usage error clap prints its whole message (what is wrong, the usage line, where to read more)
     // and exits with code 2; --help and --version print and exit with 0.
-    let cli = Cli::parse();
+    let matches = with_plain_usage(Cli::command()).get_matches();
+    let cli = Cli::from_arg_matches(&matches).unwrap_or_else(|e| e.exit());
     match run(cli.command) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
@@ -26,4 +27,21 @@ fn main() -> ExitCode {
             e.exit_code()
         }
     }
+}
+
+/// `command` with each subcommand's usage line fixed to its own form (`grasp-bandit oracle-bandit
+/// [OPTIONS]`): clap's usage line in an error otherwise lists the flags given, as if they were required
+/// (`grasp-bandit oracle-bandit --runs <RUNS> --kernel <KERNEL>`).
+fn with_plain_usage(mut command: clap::Command) -> clap::Command {
+    // Building sets each subcommand's full name (`grasp-bandit pick`), which its usage line starts with.
+    command.build();
+    let names: Vec<String> = command.get_subcommands().map(|s| s.get_name().to_owned()).collect();
+    for name in names {
+        command = command.mut_subcommand(&name, |sub| {
+            let usage = sub.clone().render_usage().to_string();
+            let usage = usage.strip_prefix("Usage: ").unwrap_or(&usage).to_owned();
+            sub.override_usage(usage)
+        });
+    }
+    command
 }

@@ -83,6 +83,13 @@ impl LearningSession {
         self.bandit.decision()
     }
 
+    /// The arm the next [`Self::step`] pulls, so that a caller can show it (and its posterior) before the
+    /// pick; `None` once the search has ended. Asking does not change the search: a bandit that draws its
+    /// choice (Thompson) keeps the drawn arm until it is pulled.
+    pub fn next_arm(&mut self) -> Option<usize> {
+        self.bandit.next_arm()
+    }
+
     /// Makes one training pick: the bandit's next arm, tried in a fresh simulated trial. `None` once the
     /// search has ended. `record_poses` keeps the bodies' poses for an animation.
     pub fn step(&mut self, record_poses: bool) -> Result<Option<PickEvent>, SessionError> {

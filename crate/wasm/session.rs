@@ -59,6 +59,13 @@ impl LearningSession {
         Ok(self.inner.step(record_poses)?.map(|e| e.into_ts()).transpose()?)
     }
 
+    /// The arm the next `step()` pulls, `undefined` once the bandit has decided: with `armConfidence` it shows
+    /// what the session tries next before the pick. Asking does not change the search.
+    #[wasm_bindgen(js_name = nextArm)]
+    pub fn next_arm(&mut self) -> Option<usize> {
+        self.inner.next_arm()
+    }
+
     /// Steps (without poses) until the bandit decides.
     #[wasm_bindgen(js_name = runToDecision)]
     pub fn run_to_decision(&mut self) -> Result<Ts<Outcome>, JsError> {

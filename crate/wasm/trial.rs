@@ -1,5 +1,6 @@
-//! Picks from JS: `pickTrial(objectId, arm, seed)` over [`crate::trial::pick`], and the CLI's `pick`.
+//! Picks from JS: `pickTrial(objectId, arm, seed, trial)` over [`crate::trial::pick`], and the CLI's `pick`.
 
+use super::checks::Given;
 use super::input;
 use crate::grasp::GraspCell;
 use crate::objects::ObjectSpec;
@@ -14,34 +15,48 @@ fn object_and_grasp(object_id: &JsValue, arm: &JsValue) -> Result<(ObjectSpec, G
     Ok((object, GraspCell::from_arm(input::arm("arm", arm)?)?))
 }
 
-/// One simulated pick of object `objectId` at arm `arm` (default trial settings, at the height the scan of
-/// a session with `seed` gives the arm's cell), with the bodies' poses over time for animation. `seed`: a
-/// Number up to 2^53 - 1 or a BigInt.
+/// Trial settings from JS (`grasp-bandit pick --trial`): `undefined` for the defaults, or an object whose
+/// fields override them (`{ grip_force_n: 30 }`); a wrong or refused field throws naming it
+/// (`trial.grip_force_n must be a number, got "4.5"`).
+fn trial_settings(value: &JsValue) -> Result<TrialSettings, JsError> {
+    let settings = input::config("trial", value, &TrialSettings::default(), &[])?;
+    Given::new("trial", value).check(settings.validate())?;
+    Ok(settings)
+}
+
+/// One simulated pick of object `objectId` at arm `arm` (at the height the scan of a session with `seed`
+/// gives the arm's cell), with the bodies' poses over time for animation. `seed`: a Number up to 2^53 - 1
+/// or a BigInt. `trial`: optional trial settings, any field left out keeps its default.
 #[wasm_bindgen(js_name = pickTrial)]
 pub fn pick_trial(
     #[wasm_bindgen(js_name = objectId, unchecked_param_type = "string")] object_id: JsValue,
     #[wasm_bindgen(unchecked_param_type = "number")] arm: JsValue,
     #[wasm_bindgen(unchecked_param_type = "number | bigint")] seed: JsValue,
+    #[wasm_bindgen(unchecked_optional_param_type = "PartialConfig<TrialSettings>")] trial: JsValue,
 ) -> Result<Ts<TrialRecord>, JsError> {
     let (object, grasp) = object_and_grasp(&object_id, &arm)?;
     let seed = input::seed("seed", &seed, false)?;
+    let settings = trial_settings(&trial)?;
     let height_m = perceived_height_m(&object, seed, grasp)?;
-    let record = trial::pick(&object, grasp, height_m, &TrialSettings::default(), seed, true)?;
+    let record = trial::pick(&object, grasp, height_m, &settings, seed, true)?;
     Ok(record.into_ts()?)
 }
 
-/// `trials` picks at arm `arm` with seeds `seed, seed + 1, ...`: the document of `grasp-bandit pick --json`.
+/// `trials` picks at arm `arm` with seeds `seed, seed + 1, ...`: the document of `grasp-bandit pick --json`
+/// (`trial` as for `pickTrial`, the CLI's `--trial`).
 #[wasm_bindgen(js_name = pickMany)]
 pub fn pick_many(
     #[wasm_bindgen(js_name = objectId, unchecked_param_type = "string")] object_id: JsValue,
     #[wasm_bindgen(unchecked_param_type = "number")] arm: JsValue,
     #[wasm_bindgen(unchecked_param_type = "number | bigint")] seed: JsValue,
     #[wasm_bindgen(unchecked_param_type = "number")] trials: JsValue,
+    #[wasm_bindgen(unchecked_optional_param_type = "PartialConfig<TrialSettings>")] trial: JsValue,
 ) -> Result<Ts<PickReport>, JsError> {
     let (object, grasp) = object_and_grasp(&object_id, &arm)?;
     let seed = input::seed("seed", &seed, false)?;
-    let height_m = perceived_height_m(&object, seed, grasp)?;
     let trials = input::whole("trials", &trials)?;
-    let report = trial::pick_many(&object, grasp, height_m, &TrialSettings::default(), seed, trials)?;
+    let settings = trial_settings(&trial)?;
+    let height_m = perceived_height_m(&object, seed, grasp)?;
+    let report = trial::pick_many(&object, grasp, height_m, &settings, seed, trials)?;
     Ok(report.into_ts()?)
 }

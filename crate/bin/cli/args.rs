@@ -143,6 +143,33 @@ pub struct ObjectArg {
     pub object: String,
 }
 
+impl ObjectArg {
+    /// The object named, found as [`object_by_id`] finds it.
+    pub fn spec(&self) -> Result<ObjectSpec, CliError> {
+        object_by_id(&self.object)
+    }
+}
+
+/// The catalog object `id` names, forgiving what a person types: spaces around it, capitals (`Ruler`),
+/// and underscores or spaces for the hyphens (`clear pitcher`). An id that names none gets the nearest id
+/// as a suggestion (`did you mean `ruler`?`) instead of the whole list.
+pub fn object_by_id(id: &str) -> Result<ObjectSpec, CliError> {
+    let typed = id.trim().to_lowercase().replace(['_', ' '], "-");
+    if let Ok(object) = objects::by_id(&typed) {
+        return Ok(object);
+    }
+    let ids = objects::ids();
+    let nearest = ids.iter().min_by_key(|known| strsim::levenshtein(known, &typed));
+    let hint = match nearest {
+        // Further than half the id's length is no longer a typo of it.
+        Some(known) if strsim::levenshtein(known, &typed) <= known.len().max(2) / 2 => {
+            format!("did you mean `{known}`?")
+        }
+        _ => "`grasp-bandit objects` lists the ids".to_owned(),
+    };
+    Err(CliError::input(format!("unknown object id `{}`; {hint}", id.trim())))
+}
+
 /// `--objects`, a selection of the catalog.
 #[derive(clap::Args)]
 pub struct ObjectsArg {
@@ -152,44 +179,103 @@ pub struct ObjectsArg {
 }
 
 impl ObjectsArg {
-    /// The chosen objects in the order given (the whole catalog, in the paper's order, if none).
+    /// The chosen objects in the order given (the whole catalog, in the paper's order, if none); empty
+    /// items (`ruler,,mug`, a trailing comma) are skipped.
     pub fn select(&self) -> Result<Vec<ObjectSpec>, CliError> {
-        if self.objects.is_empty() {
+        let given: Vec<&String> = self.objects.iter().filter(|id| !id.trim().is_empty()).collect();
+        if given.is_empty() {
             return Ok(objects::catalog());
         }
-        Ok(self.objects.iter().map(|id| objects::by_id(id)).collect::<Result<_, _>>()?)
+        given.into_iter().map(|id| object_by_id(id)).collect()
     }
 }
 
-/// `--trial JSON`: the trial settings of every pick (docs/physics.md); fields missing from the JSON keep
-/// their defaults, so `{"pad": "hard_round"}` changes only the fingertips.
+/// `--trial JSON` or `--trial-file PATH`: the trial settings of every pick (docs/cli.md, `settings`);
+/// fields missing from the JSON keep their defaults, so `{"pad": "hard_round"}` changes only the fingertips.
 #[derive(clap::Args)]
 pub struct TrialArg {
     /// Trial settings as JSON, e.g. `{"pad": "hard_round", "grip_force_n": 30}`; missing fields keep the
-    /// defaults (docs/physics.md lists every field).
-    #[arg(long, value_name = "JSON", value_parser = parse_trial)]
+    /// defaults (`grasp-bandit settings` lists every field).
+    #[arg(long, value_name = "JSON", value_parser = parse_trial, conflicts_with = "trial_file")]
     trial: Option<TrialSettings>,
+    /// The same JSON object as `--trial`, read from a file.
+    #[arg(long, value_name = "PATH")]
+    trial_file: Option<PathBuf>,
 }
 
 impl TrialArg {
     /// The settings given, or the defaults.
-    pub fn settings(&self) -> TrialSettings {
-        self.trial.unwrap_or_default()
+    pub fn settings(&self) -> Result<TrialSettings, CliError> {
+        match (self.trial, &self.trial_file) {
+            (Some(settings), _) => Ok(settings),
+            (None, Some(path)) => {
+                let text = std::fs::read_to_string(path).map_err(|e| CliError::cannot_read(path, e))?;
+                parse_trial(&text).map_err(|e| CliError::input(format!("--trial-file {}: {e}", path.display())))
+            }
+            (None, None) => Ok(TrialSettings::default()),
+        }
     }
 }
 
-/// Parses `--trial`: a JSON object whose keys are all fields of [`TrialSettings`], values in range.
+/// The JSON of the settings that differ from the defaults (`{"grip_force_n": 30}`), for a text header; an
+/// empty object at the defaults.
+pub fn changed_settings(settings: &TrialSettings) -> serde_json::Map<String, serde_json::Value> {
+    let (Ok(serde_json::Value::Object(given)), Ok(serde_json::Value::Object(defaults))) =
+        (super::output::settings_json(settings), super::output::settings_json(&TrialSettings::default()))
+    else {
+        return serde_json::Map::new();
+    };
+    given.into_iter().filter(|(k, v)| defaults.get(k) != Some(v)).collect()
+}
+
+/// Parses `--trial`: a JSON object whose keys are all fields of [`TrialSettings`], values in range. A
+/// wrong value names its field as the package does: `grip_force_n must be a number, got "4.5"`.
 fn parse_trial(json: &str) -> Result<TrialSettings, String> {
     let given: serde_json::Map<String, serde_json::Value> =
         serde_json::from_str(json).map_err(|e| format!("not a JSON object: {e}"))?;
     let fields = serde_json::to_value(TrialSettings::default()).map_err(|e| e.to_string())?;
+    let names: Vec<&str> = fields.as_object().into_iter().flat_map(|f| f.keys().map(String::as_str)).collect();
     if let Some(unknown) = given.keys().find(|k| fields.get(k.as_str()).is_none()) {
-        let names: Vec<&str> = fields.as_object().into_iter().flat_map(|f| f.keys().map(String::as_str)).collect();
-        return Err(format!("no trial setting {unknown:?}; the settings are {}", names.join(", ")));
+        let nearest = names.iter().min_by_key(|n| strsim::levenshtein(n, unknown));
+        let hint = nearest
+            .filter(|n| strsim::levenshtein(n, unknown) <= n.len() / 2)
+            .map_or(String::new(), |n| format!(" (did you mean {n:?}?)"));
+        return Err(format!("no trial setting {unknown:?}{hint}; the settings are {}", names.join(", ")));
     }
-    let settings: TrialSettings = serde_json::from_value(given.into()).map_err(|e| e.to_string())?;
+    let value = serde_json::Value::Object(given);
+    let settings: TrialSettings = serde_path_to_error::deserialize(&value).map_err(|e| value_error(&e, &value))?;
     settings.validate().map_err(|e| e.to_string())?;
     Ok(settings)
+}
+
+/// A JSON value of the wrong type, at its field: `grip_force_n must be a number, got "4.5"`.
+fn value_error(e: &serde_path_to_error::Error<serde_json::Error>, value: &serde_json::Value) -> String {
+    let path = e.path().to_string();
+    let mut at = value;
+    for segment in e.path().iter() {
+        at = match segment {
+            serde_path_to_error::Segment::Map { key } => &at[key.as_str()],
+            serde_path_to_error::Segment::Seq { index } => &at[*index],
+            _ => at,
+        };
+    }
+    let message = e.inner().to_string();
+    let expected = message.rsplit_once("expected ").map_or(message.as_str(), |(_, x)| x.trim());
+    let expected = match expected {
+        "f32" | "f64" => "a number".to_owned(),
+        "usize" | "u32" | "u64" => "a whole number at least 0".to_owned(),
+        "a boolean" => "true or false".to_owned(),
+        e if e.starts_with("an array of length ") || e.starts_with("a tuple of size ") => {
+            format!("an array of {} numbers", e.rsplit(' ').next().unwrap_or("?"))
+        }
+        e if e.starts_with("one of ") || e.starts_with('`') => {
+            let names: Vec<String> = e.split('`').skip(1).step_by(2).map(|n| format!("{n:?}")).collect();
+            format!("one of {}", names.join(", "))
+        }
+        e => e.to_owned(),
+    };
+    let path = if path == "." { "the trial settings".to_owned() } else { path };
+    format!("{path} must be {expected}, got {at}")
 }
 
 /// The oracle maps (`*.json`) of an `--oracle-dir`, sorted. A folder that does not exist or holds no map is

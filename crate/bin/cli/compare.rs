@@ -14,9 +14,9 @@ use plotters::prelude::*;
 use rayon::prelude::*;
 use serde::Serialize;
 
-use super::args::{algorithm_parser, oracle_map_files, ObjectsArg, ParamsArgs, SeedsArg};
+use super::args::{algorithm_parser, changed_settings, oracle_map_files, ObjectsArg, ParamsArgs, SeedsArg, TrialArg};
 use super::error::CliError;
-use super::output::{mean_interval, print, Document, OutputFile, Provenance};
+use super::output::{emit, mean_interval, settings_json, Document, OutputFile, Provenance};
 use super::progress;
 
 #[derive(clap::Args)]
@@ -38,6 +38,12 @@ pub struct Args {
     /// Print JSON instead of the table.
     #[arg(long)]
     json: bool,
+    /// Also write what is printed (the table, or the JSON with `--json`) to this file; checked before the
+    /// work starts.
+    #[arg(long, value_name = "FILE")]
+    out: Option<PathBuf>,
+    #[command(flatten)]
+    trial: TrialArg,
     #[command(flatten)]
     params: ParamsArgs,
 }
@@ -53,7 +59,9 @@ struct ComparisonRuns<'a> {
 }
 
 pub fn run(args: Args) -> Result<(), CliError> {
+    let out = OutputFile::open_optional(args.out.as_deref())?;
     let params = args.params.params()?;
+    let trial = args.trial.settings()?;
     let seeds = args.seeds.seeds();
     let chosen = args.objects.select()?;
     let oracles = match args.oracle_dir.as_deref() {
@@ -70,7 +78,7 @@ pub fn run(args: Args) -> Result<(), CliError> {
     let rows = jobs
         .par_iter()
         .map(|&(seed, algorithm, i)| {
-            let config = SessionConfig { algorithm, seed, params, ..SessionConfig::default() };
+            let config = SessionConfig { algorithm, seed, params, trial, ..SessionConfig::default() };
             let result = evaluate_object(&chosen[i], &config)?;
             let oracle = oracles[i].as_ref().and_then(|o| OracleGap::new(o, result.decision.arm));
             bar.inc(1);
@@ -94,12 +102,18 @@ pub fn run(args: Args) -> Result<(), CliError> {
             "algorithms": args.algorithms,
             "objects": chosen.iter().map(|o| o.id.as_str()).collect::<Vec<_>>(),
             "oracle_dir": args.oracle_dir,
+            "trial": settings_json(&trial)?,
         });
         let produced_by = Provenance::new("compare", seeds, Some(params), settings);
         let body = ComparisonRuns { first: &runs[0], runs: &runs, over_seeds: &over_seeds };
-        return print(&Document::new(produced_by, &body).pretty()?);
+        return emit(out, &Document::new(produced_by, &body).pretty()?);
     }
-    print(&table(chosen.len(), &seeds, &over_seeds))
+    let mut text = table(chosen.len(), &seeds, &over_seeds);
+    let changed = changed_settings(&trial);
+    if !changed.is_empty() {
+        text = format!("trial settings changed from the defaults: {}\n{text}", serde_json::Value::Object(changed));
+    }
+    emit(out, &text)
 }
 
 /// Per algorithm: the rates (means over seeds with their interval when there are several), mean training

@@ -1,16 +1,22 @@
 //! `grasp-bandit objects`: the catalog of the paper's 30 objects.
 
+use std::path::PathBuf;
+
 use grasp_bandit::objects::{summaries, ObjectSummary};
 use serde::Serialize;
 
 use super::error::CliError;
-use super::output::{print, Document, Provenance};
+use super::output::{emit, Document, OutputFile, Provenance};
 
 #[derive(clap::Args)]
 pub struct Args {
     /// Print JSON instead of a table.
     #[arg(long)]
     json: bool,
+    /// Also write what is printed (the table, or the JSON with `--json`) to this file; checked before the
+    /// work starts.
+    #[arg(long, value_name = "FILE")]
+    out: Option<PathBuf>,
 }
 
 /// The JSON body: `{"objects": [...]}` in the paper's order.
@@ -20,10 +26,11 @@ struct Listing {
 }
 
 pub fn run(args: Args) -> Result<(), CliError> {
+    let out = OutputFile::open_optional(args.out.as_deref())?;
     let listing = Listing { objects: summaries() };
     if args.json {
         let produced_by = Provenance::new("objects", Vec::new(), None, serde_json::json!({}));
-        return print(&Document::new(produced_by, &listing).compact()?);
+        return emit(out, &Document::new(produced_by, &listing).compact()?);
     }
     let mut lines = vec![format!(
         "{:<18} {:<18} {:>7} {:>5} {:>5}  {:<9} {:>18}",
@@ -44,5 +51,5 @@ pub fn run(args: Args) -> Result<(), CliError> {
             z
         ));
     }
-    print(&lines.join("\n"))
+    emit(out, &lines.join("\n"))
 }

@@ -3,14 +3,14 @@
 
 use std::path::{Path, PathBuf};
 
-use grasp_bandit::objects::{by_id, ObjectSpec};
+use grasp_bandit::objects::ObjectSpec;
 use grasp_bandit::perception::PerceptionSettings;
 use grasp_bandit::session::perceived_model;
 use grasp_bandit::trial::oracle::{arms, estimate_arm, report, OracleReport};
 use grasp_bandit::trial::TrialSettings;
 use rayon::prelude::*;
 
-use super::args::{ObjectsArg, SeedArg};
+use super::args::{object_by_id, ObjectsArg, SeedArg, TrialArg};
 use super::error::CliError;
 use super::output::{settings_json, Document, OutputFile, Provenance};
 use super::progress;
@@ -38,11 +38,13 @@ pub struct Args {
     /// All 1764 arms instead of the inner cells 3..=17.
     #[arg(long)]
     all_cells: bool,
+    #[command(flatten)]
+    trial: TrialArg,
 }
 
 pub fn run(args: Args) -> Result<(), CliError> {
     let objects = match &args.object {
-        Some(id) => vec![by_id(id)?],
+        Some(id) => vec![object_by_id(id)?],
         None => args.objects.select()?,
     };
     if args.trials_per_arm == 0 {
@@ -58,7 +60,7 @@ pub fn run(args: Args) -> Result<(), CliError> {
         (None, None) => return Err(CliError::input("give --out FILE or --out-dir DIR")),
     };
     let files = paths.iter().map(|p| OutputFile::open(p)).collect::<Result<Vec<_>, _>>()?;
-    let settings = TrialSettings::default();
+    let settings = args.trial.settings()?;
     let grasps = arms(!args.all_cells);
     let bar = progress::bar(objects.len() * grasps.len(), "arms");
     for (object, file) in objects.iter().zip(files) {

@@ -10,12 +10,11 @@ use grasp_bandit::evaluation::oracle::{
     neighbour_tables, Estimate, KernelChoice, OracleBanditConfig, OracleBanditReport, OracleBench, OracleMap,
     OracleMapJson, OracleObject, MAX_RUNS,
 };
-use grasp_bandit::objects;
 use rayon::prelude::*;
 
-use super::args::{algorithm_parser, oracle_map_files, SeedArg};
+use super::args::{algorithm_parser, object_by_id, oracle_map_files, ParamsArgs, SeedArg};
 use super::error::CliError;
-use super::output::{print, Document, Provenance};
+use super::output::{emit, Document, OutputFile, Provenance};
 use super::progress;
 
 #[derive(clap::Args)]
@@ -48,6 +47,12 @@ pub struct Args {
     /// Print JSON instead of the table.
     #[arg(long)]
     json: bool,
+    /// Also write what is printed (the table, or the JSON with `--json`) to this file; checked before the
+    /// work starts.
+    #[arg(long, value_name = "FILE")]
+    out: Option<PathBuf>,
+    #[command(flatten)]
+    params: ParamsArgs,
 }
 
 /// The prior-guided learners and the two baselines the benchmark compares by default (Uniform is left out:
@@ -56,17 +61,19 @@ const DEFAULT_ALGORITHMS: [Algorithm; 5] =
     [Algorithm::Pcb, Algorithm::NeighbourPcb, Algorithm::Ocb, Algorithm::Thompson, Algorithm::Hdoc];
 
 pub fn run(args: Args) -> Result<(), CliError> {
+    let out = OutputFile::open_optional(args.out.as_deref())?;
     let config = OracleBanditConfig {
         algorithms: args.algorithms.clone(),
         runs: args.runs,
         seed: args.seed.seed,
         scan_seed: args.scan_seed,
         kernel: parse_kernel(&args.kernel)?,
+        params: args.params.params()?,
         ..OracleBanditConfig::default()
     };
     let maps = read_maps(&args.oracle_dir, &args.objects)?;
     if args.fit_kernel {
-        return fit(maps, &config, args.json);
+        return fit(maps, &config, args.json, out);
     }
     let bench = OracleBench::new(maps, config)?;
     let (algorithms, objects, runs) = (bench.config().algorithms.len(), bench.objects().len(), bench.config().runs);
@@ -90,9 +97,9 @@ pub fn run(args: Args) -> Result<(), CliError> {
     if args.json {
         let settings = serde_json::json!({ "oracle_dir": args.oracle_dir, "runs": args.runs, "scan_seed": args.scan_seed, "kernel": args.kernel });
         let produced_by = Provenance::new("oracle-bandit", vec![args.seed.seed], Some(report.config.params), settings);
-        print(&Document::new(produced_by, &report).pretty()?)?;
+        emit(out, &Document::new(produced_by, &report).pretty()?)?;
     } else {
-        print(&report_table(&report, &args.oracle_dir))?;
+        emit(out, &report_table(&report, &args.oracle_dir))?;
     }
     Ok(())
 }
@@ -114,9 +121,12 @@ fn parse_kernel(text: &str) -> Result<KernelChoice, CliError> {
 
 /// Every `*.json` map in `dir` (only those of `only`, if given).
 fn read_maps(dir: &Path, only: &[String]) -> Result<Vec<OracleMap>, CliError> {
-    for id in only {
-        objects::by_id(id)?;
-    }
+    // The catalog's spelling of each id (`Ruler` is `ruler`); empty items of the list are skipped.
+    let only: Vec<String> = only
+        .iter()
+        .filter(|id| !id.trim().is_empty())
+        .map(|id| object_by_id(id).map(|o| o.id))
+        .collect::<Result<_, _>>()?;
     let mut maps = Vec::new();
     for path in oracle_map_files(dir)? {
         let text = std::fs::read_to_string(&path).map_err(|e| CliError::cannot_read(&path, e))?;
@@ -133,7 +143,7 @@ fn read_maps(dir: &Path, only: &[String]) -> Result<Vec<OracleMap>, CliError> {
 }
 
 /// `--fit-kernel`: the outcome tables and kernel of all the maps together.
-fn fit(maps: Vec<OracleMap>, config: &OracleBanditConfig, json: bool) -> Result<(), CliError> {
+fn fit(maps: Vec<OracleMap>, config: &OracleBanditConfig, json: bool, out: Option<OutputFile>) -> Result<(), CliError> {
     let objects =
         maps.into_iter().map(|m| OracleObject::perceive(m, config.scan_seed)).collect::<Result<Vec<_>, _>>()?;
     let refs: Vec<&OracleObject> = objects.iter().collect();
@@ -144,7 +154,7 @@ fn fit(maps: Vec<OracleMap>, config: &OracleBanditConfig, json: bool) -> Result<
         let body = serde_json::json!({ "objects": ids, "tables": t, "kernel": k });
         let settings = serde_json::json!({ "fit_kernel": true, "scan_seed": config.scan_seed });
         let produced_by = Provenance::new("oracle-bandit", Vec::new(), Some(config.params), settings);
-        return print(&Document::new(produced_by, &body).pretty()?);
+        return emit(out, &Document::new(produced_by, &body).pretty()?);
     }
     let mut lines = vec![
         format!("neighbour outcomes over the first {} arms by prior of {}", config.params.max_tries, ids.join(", ")),
@@ -162,7 +172,7 @@ fn fit(maps: Vec<OracleMap>, config: &OracleBanditConfig, json: bool) -> Result<
         ));
     }
     // Through `print`, as every table: a closed pipe (`| head`) ends the output quietly, not in a panic.
-    print(&lines.join("\n"))
+    emit(out, &lines.join("\n"))
 }
 
 fn pm(e: &Estimate, digits: usize) -> String {

@@ -87,6 +87,14 @@ pub fn print(text: &str) -> Result<(), CliError> {
     }
 }
 
+/// Prints `text` and, with `--out FILE`, writes it to the file too (opened before the work started).
+pub fn emit(out: Option<OutputFile>, text: &str) -> Result<(), CliError> {
+    if let Some(out) = out {
+        out.write(&format!("{text}\n"))?;
+    }
+    print(text)
+}
+
 /// A file the subcommand writes when its work is done, opened before the work starts so that a path that
 /// cannot be written fails at once. An existing file is left as it was until [`OutputFile::write`]; a file
 /// this opened created is removed again if the subcommand fails before writing it.

@@ -1,13 +1,14 @@
 //! `grasp-bandit pick`: simulated picks of one object at one grasp (docs/cli.md).
 
-use grasp_bandit::grasp::GraspCell;
-use grasp_bandit::objects::by_id;
-use grasp_bandit::session::perceived_height_m;
-use grasp_bandit::trial::{pick_many, TrialSettings};
+use std::path::PathBuf;
 
-use super::args::{ObjectArg, SeedArg};
+use grasp_bandit::grasp::GraspCell;
+use grasp_bandit::session::perceived_height_m;
+use grasp_bandit::trial::pick_many;
+
+use super::args::{changed_settings, ObjectArg, SeedArg, TrialArg};
 use super::error::CliError;
-use super::output::{print, Document, Provenance};
+use super::output::{emit, settings_json, Document, OutputFile, Provenance};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -30,10 +31,18 @@ pub struct Args {
     /// Print JSON instead of a table.
     #[arg(long)]
     json: bool,
+    /// Also write what is printed (the table, or the JSON with `--json`) to this file; checked before the
+    /// work starts.
+    #[arg(long, value_name = "FILE")]
+    out: Option<PathBuf>,
+    #[command(flatten)]
+    trial: TrialArg,
 }
 
 pub fn run(args: Args) -> Result<(), CliError> {
-    let object = by_id(&args.object.object)?;
+    let out = OutputFile::open_optional(args.out.as_deref())?;
+    let object = args.object.spec()?;
+    let trial = args.trial.settings()?;
     let grasp = match (args.arm, args.cell.as_deref(), args.orientation) {
         (Some(arm), _, _) => GraspCell::from_arm(arm)?,
         (None, Some([ix, iy]), Some(o)) => GraspCell::new(*ix, *iy, o)?,
@@ -43,11 +52,16 @@ pub fn run(args: Args) -> Result<(), CliError> {
     let seed = args.seed.seed;
     // The grasp height comes from the scan a session with this seed makes.
     let height_m = perceived_height_m(&object, seed, grasp)?;
-    let report = pick_many(&object, grasp, height_m, &TrialSettings::default(), seed, args.trials)?;
+    let report = pick_many(&object, grasp, height_m, &trial, seed, args.trials)?;
     if args.json {
-        let settings = serde_json::json!({ "object": object.id, "arm": grasp.arm(), "trials": args.trials });
+        let settings = serde_json::json!({
+            "object": object.id,
+            "arm": grasp.arm(),
+            "trials": args.trials,
+            "trial": settings_json(&trial)?,
+        });
         let produced_by = Provenance::new("pick", vec![seed], None, settings);
-        return print(&Document::new(produced_by, &report).compact()?);
+        return emit(out, &Document::new(produced_by, &report).compact()?);
     }
     let mut lines = vec![format!(
         "{} at arm {} (cell {}, {}, orientation {}):",
@@ -57,6 +71,10 @@ pub fn run(args: Args) -> Result<(), CliError> {
         grasp.iy,
         grasp.orientation
     )];
+    let changed = changed_settings(&trial);
+    if !changed.is_empty() {
+        lines.insert(0, format!("trial settings changed from the defaults: {}", serde_json::Value::Object(changed)));
+    }
     for (i, t) in report.trials.iter().enumerate() {
         lines.push(format!(
             "  seed {:>6}  {:<8} stage {:<8} {}",
@@ -67,5 +85,5 @@ pub fn run(args: Args) -> Result<(), CliError> {
         ));
     }
     lines.push(format!("{}/{} successes", report.successes, report.trials.len()));
-    print(&lines.join("\n"))
+    emit(out, &lines.join("\n"))
 }

@@ -1,10 +1,12 @@
 //! `grasp-bandit policy`: the per-arm policy table.
 
+use std::path::PathBuf;
+
 use grasp_bandit::bandit::{policy_table, PolicyRequest};
 
 use super::args::ThresholdArgs;
 use super::error::CliError;
-use super::output::{print, Document, Provenance};
+use super::output::{emit, Document, OutputFile, Provenance};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -14,18 +16,23 @@ pub struct Args {
     /// Print JSON instead of a table.
     #[arg(long)]
     json: bool,
+    /// Also write what is printed (the table, or the JSON with `--json`) to this file; checked before the
+    /// work starts.
+    #[arg(long, value_name = "FILE")]
+    out: Option<PathBuf>,
     #[command(flatten)]
     thresholds: ThresholdArgs,
 }
 
 pub fn run(args: Args) -> Result<(), CliError> {
+    let out = OutputFile::open_optional(args.out.as_deref())?;
     let t = &args.thresholds;
     let request =
         PolicyRequest { k: t.k, accept: t.accept, reject: t.reject, epsilon: t.epsilon, max_count: args.max_count };
     let table = policy_table(&request)?;
     if args.json {
         let produced_by = Provenance::new("policy", Vec::new(), None, serde_json::to_value(request)?);
-        return print(&Document::new(produced_by, &table).compact()?);
+        return emit(out, &Document::new(produced_by, &table).compact()?);
     }
     let width = args.max_count.to_string().len().max(1);
     let cells = |label: String, row: &mut dyn Iterator<Item = String>| {
@@ -38,5 +45,5 @@ pub fn run(args: Args) -> Result<(), CliError> {
     }
     lines.push("A accept (P(mu > k) > accept), a accept (P(|mu - k| < eps) > accept),".to_owned());
     lines.push("R reject (P(mu < k) > reject), r reject (no success, a failure), . continue".to_owned());
-    print(&lines.join("\n"))
+    emit(out, &lines.join("\n"))
 }

@@ -6,7 +6,7 @@ use grasp_bandit::bandit::{replay_with_neighbours, ReplayRequest};
 use grasp_bandit::session::grasp_neighbours;
 
 use super::error::CliError;
-use super::output::{print, Document, Provenance};
+use super::output::{emit, Document, OutputFile, Provenance};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -20,9 +20,14 @@ pub struct Args {
     /// Print JSON instead of text.
     #[arg(long)]
     json: bool,
+    /// Also write what is printed (the table, or the JSON with `--json`) to this file; checked before the
+    /// work starts.
+    #[arg(long, value_name = "FILE")]
+    out: Option<PathBuf>,
 }
 
 pub fn run(args: Args) -> Result<(), CliError> {
+    let out = OutputFile::open_optional(args.out.as_deref())?;
     let text = if args.input.as_os_str() == "-" {
         std::io::read_to_string(std::io::stdin())
     } else {
@@ -38,16 +43,19 @@ pub fn run(args: Args) -> Result<(), CliError> {
     if args.json {
         let settings = serde_json::json!({ "algorithm": request.algorithm, "arms": request.prior.len() });
         let produced_by = Provenance::new("replay", vec![request.seed], Some(request.params), settings);
-        return print(&Document::new(produced_by, &response).compact()?);
+        return emit(out, &Document::new(produced_by, &response).compact()?);
     }
     let pulls: Vec<String> = response.pulls.iter().map(usize::to_string).collect();
-    print(&format!(
-        "{} on {} arms: {} pulls\npulls: {}\ndecision: {} arm {}",
-        request.algorithm,
-        request.prior.len(),
-        response.pulls.len(),
-        pulls.join(" "),
-        response.decision.kind.name(),
-        response.decision.arm
-    ))
+    emit(
+        out,
+        &format!(
+            "{} on {} arms: {} pulls\npulls: {}\ndecision: {} arm {}",
+            request.algorithm,
+            request.prior.len(),
+            response.pulls.len(),
+            pulls.join(" "),
+            response.decision.kind.name(),
+            response.decision.arm
+        ),
+    )
 }

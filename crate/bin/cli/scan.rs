@@ -1,11 +1,13 @@
 //! `grasp-bandit scan`: the IR raster scan of one object, its 21 x 21 model and its prior.
 
+use std::path::PathBuf;
+
 use grasp_bandit::grasp::{GraspCell, GRID_CELLS};
 use grasp_bandit::perception::{perceive_catalog_object, PerceptionSettings};
 
 use super::args::{ObjectArg, SeedArg};
 use super::error::CliError;
-use super::output::{print, Document, Provenance};
+use super::output::{emit, Document, OutputFile, Provenance};
 
 /// Best arms listed in the human output.
 const TOP_ARMS: usize = 5;
@@ -19,14 +21,20 @@ pub struct Args {
     /// Print JSON instead of tables.
     #[arg(long)]
     json: bool,
+    /// Also write what is printed (the table, or the JSON with `--json`) to this file; checked before the
+    /// work starts.
+    #[arg(long, value_name = "FILE")]
+    out: Option<PathBuf>,
 }
 
 pub fn run(args: Args) -> Result<(), CliError> {
-    let (id, seed) = (&args.object.object, args.seed.seed);
+    let out = OutputFile::open_optional(args.out.as_deref())?;
+    let (object, seed) = (args.object.spec()?, args.seed.seed);
+    let id = &object.id;
     let perception = perceive_catalog_object(id, &PerceptionSettings::default(), seed)?;
     if args.json {
         let produced_by = Provenance::new("scan", vec![seed], None, serde_json::json!({ "object": id }));
-        return print(&Document::new(produced_by, &perception.report()).compact()?);
+        return emit(out, &Document::new(produced_by, &perception.report()).compact()?);
     }
     let mut lines = vec![
         format!(
@@ -54,5 +62,5 @@ pub fn run(args: Args) -> Result<(), CliError> {
             cell.ix, cell.iy, cell.orientation
         ));
     }
-    print(&lines.join("\n"))
+    emit(out, &lines.join("\n"))
 }

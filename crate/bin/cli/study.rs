@@ -12,7 +12,7 @@ use rayon::prelude::*;
 
 use super::args::{family_parser, ParamsArgs, SeedArg};
 use super::error::CliError;
-use super::output::{print, Document, OutputFile, Provenance};
+use super::output::{emit, Document, OutputFile, Provenance};
 use super::progress;
 
 #[derive(clap::Args)]
@@ -32,11 +32,16 @@ pub struct Args {
     /// Print JSON instead of a table.
     #[arg(long)]
     json: bool,
+    /// Also write what is printed (the table, or the JSON with `--json`) to this file; checked before the
+    /// work starts.
+    #[arg(long, value_name = "FILE")]
+    out: Option<PathBuf>,
     #[command(flatten)]
     params: ParamsArgs,
 }
 
 pub fn run(args: Args) -> Result<(), CliError> {
+    let out = OutputFile::open_optional(args.out.as_deref())?;
     let params = args.params.params()?;
     let config = StudyConfig { runs: args.runs, seed: args.seed.seed, family: args.family, params };
     config.validate()?;
@@ -61,9 +66,9 @@ pub fn run(args: Args) -> Result<(), CliError> {
     if args.json {
         let settings = serde_json::json!({ "runs": config.runs, "family": config.family });
         let produced_by = Provenance::new("study", vec![config.seed], Some(params), settings);
-        print(&Document::new(produced_by, &report).pretty()?)
+        emit(out, &Document::new(produced_by, &report).pretty()?)
     } else {
-        print(&table(&report))
+        emit(out, &table(&report))
     }
 }
 

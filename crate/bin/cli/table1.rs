@@ -49,7 +49,7 @@ struct Table1Runs<'a> {
 
 pub fn run(args: Args) -> Result<(), CliError> {
     let params = args.params.params()?;
-    let trial = args.trial.settings();
+    let trial = args.trial.settings()?;
     let seeds = args.seeds.seeds();
     let chosen = args.objects.select()?;
     let out = OutputFile::open_optional(args.out.as_deref())?;
