@@ -200,6 +200,6 @@ fn compare_over_seeds_summarises_each_algorithm_on_the_same_objects() {
     assert_eq!(
         produced_by["settings"],
         json!({"algorithms": ["pcb", "uniform"], "objects": ["whiteout"], "oracle_dir": null,
-            "trial": crate::cli_support::as_json(&grasp_bandit::trial::TrialSettings::default())})
+            "trial": as_json(&TrialSettings::default())})
     );
 }

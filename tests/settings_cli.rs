@@ -229,3 +229,66 @@ fn object_ids_and_lists_forgive_and_suggest() {
     let name = grasp_bandit(&["table1", "--trial", r#"{"grip_force": 4}"#]);
     assert_usage_error(&name, &[r#"no trial setting "grip_force" (did you mean "grip_force_n"?)"#]);
 }
+
+/// Every (path, text) leaf of a JSON value, as a reader of the CSV expects its cells.
+fn leaves(prefix: &str, value: &serde_json::Value, out: &mut Vec<(String, String)>) {
+    let path = |k: &str| if prefix.is_empty() { k.to_owned() } else { format!("{prefix}.{k}") };
+    match value {
+        serde_json::Value::Object(m) => m.iter().for_each(|(k, v)| leaves(&path(k), v, out)),
+        serde_json::Value::Array(a) => a.iter().enumerate().for_each(|(i, v)| leaves(&path(&i.to_string()), v, out)),
+        serde_json::Value::Null => out.push((prefix.to_owned(), String::new())),
+        serde_json::Value::String(s) => out.push((prefix.to_owned(), s.clone())),
+        other => out.push((prefix.to_owned(), other.to_string())),
+    }
+}
+
+/// The CSV of `args` read back: each row's cells by column name.
+fn csv_rows(args: &[&str]) -> Vec<std::collections::HashMap<String, String>> {
+    let out = grasp_bandit(args);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let mut reader = csv::Reader::from_reader(out.stdout.as_slice());
+    let header: Vec<String> = reader.headers().unwrap().iter().map(str::to_owned).collect();
+    reader.records().map(|r| header.iter().cloned().zip(r.unwrap().iter().map(str::to_owned)).collect()).collect()
+}
+
+/// `--format csv` of table1 (one row per seed and object) and compare (per seed and algorithm), parsed
+/// back, is the JSON document's rows: every leaf of every row is its cell.
+#[test]
+fn csv_parsed_back_is_the_json() {
+    let table1 = ["table1", "--objects", "ruler,whiteout", "--seeds", "1-2", "--max-tries", "5"];
+    let compare =
+        ["compare", "--algorithms", "pcb,uniform", "--objects", "whiteout", "--seeds", "1-2", "--max-tries", "5"];
+    for (args, list) in [(&table1[..], "objects"), (&compare[..], "algorithms")] {
+        let mut json_args = args.to_vec();
+        json_args.push("--json");
+        let document = stdout_json(&grasp_bandit(&json_args));
+        let mut csv_args = args.to_vec();
+        csv_args.extend(["--format", "csv"]);
+        let rows = csv_rows(&csv_args);
+        let expected: Vec<&serde_json::Value> = document["runs"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .flat_map(|run| run[list].as_array().unwrap().iter().map(move |row| (run, row)))
+            .map(|(run, row)| {
+                assert!(run["seed"].is_u64());
+                row
+            })
+            .collect();
+        assert_eq!(rows.len(), expected.len(), "{args:?}: one CSV row per JSON row");
+        let seeds: Vec<String> = document["runs"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .flat_map(|run| run[list].as_array().unwrap().iter().map(|_| run["seed"].to_string()))
+            .collect();
+        for ((row, json), seed) in rows.iter().zip(expected).zip(seeds) {
+            assert_eq!(row["seed"], seed);
+            let mut cells = Vec::new();
+            leaves("", json, &mut cells);
+            for (path, text) in cells {
+                assert_eq!(row.get(&path), Some(&text), "{args:?}: column {path}");
+            }
+        }
+    }
+}

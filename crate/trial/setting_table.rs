@@ -363,7 +363,7 @@ impl Allowed {
         let Allowed::Range { lo, hi } = *self else {
             return match self {
                 Allowed::OneOf(values) => {
-                    let names: Vec<String> = values.iter().map(|v| v.name()).collect();
+                    let names: Vec<String> = values.iter().map(SettingValue::name).collect();
                     format!("one of {}", names.join(", "))
                 }
                 _ => "true or false".to_owned(),

@@ -33,6 +33,17 @@ pub fn family_parser() -> impl TypedValueParser<Value = Family> {
     enum_parser(Family::ALL.map(Family::name))
 }
 
+/// `--format`: how a command that has rows prints them.
+#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Format {
+    /// An aligned text table.
+    Table,
+    /// One JSON document (the same as `--json`).
+    Json,
+    /// CSV, one row per row of the JSON's lists, nested fields as columns named by their path.
+    Csv,
+}
+
 /// `--seed`, the same on every subcommand that draws random numbers.
 #[derive(clap::Args, Clone, Copy)]
 pub struct SeedArg {

@@ -14,9 +14,11 @@ use plotters::prelude::*;
 use rayon::prelude::*;
 use serde::Serialize;
 
-use super::args::{algorithm_parser, changed_settings, oracle_map_files, ObjectsArg, ParamsArgs, SeedsArg, TrialArg};
+use super::args::{
+    algorithm_parser, changed_settings, oracle_map_files, Format, ObjectsArg, ParamsArgs, SeedsArg, TrialArg,
+};
 use super::error::CliError;
-use super::output::{emit, mean_interval, settings_json, Document, OutputFile, Provenance};
+use super::output::{csv_of_rows, emit, mean_interval, settings_json, with_seed, Document, OutputFile, Provenance};
 use super::progress;
 
 #[derive(clap::Args)]
@@ -35,9 +37,12 @@ pub struct Args {
     /// the picks start.
     #[arg(long, value_name = "FILE")]
     svg: Option<PathBuf>,
-    /// Print JSON instead of the table.
+    /// Print JSON instead of the table (the same as `--format json`).
     #[arg(long)]
     json: bool,
+    /// How to print: the table, the JSON document, or CSV with one row per (seed, algorithm).
+    #[arg(long, value_enum, default_value_t = Format::Table, conflicts_with = "json")]
+    format: Format,
     /// Also write what is printed (the table, or the JSON with `--json`) to this file; checked before the
     /// work starts.
     #[arg(long, value_name = "FILE")]
@@ -96,6 +101,13 @@ pub fn run(args: Args) -> Result<(), CliError> {
     if let Some(svg) = svg {
         let figure = draw(&over_seeds).map_err(|e| CliError::cannot_write(svg.path(), e))?;
         svg.write(&figure)?;
+    }
+    if args.format == Format::Csv {
+        let rows = runs
+            .iter()
+            .flat_map(|r| r.algorithms.iter().map(move |a| Ok(with_seed(r.seed, settings_json(a)?))))
+            .collect::<Result<Vec<_>, serde_json::Error>>()?;
+        return emit(out, &csv_of_rows(&rows)?);
     }
     if args.json {
         let settings = serde_json::json!({

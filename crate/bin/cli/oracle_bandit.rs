@@ -69,7 +69,6 @@ pub fn run(args: Args) -> Result<(), CliError> {
         scan_seed: args.scan_seed,
         kernel: parse_kernel(&args.kernel)?,
         params: args.params.params()?,
-        ..OracleBanditConfig::default()
     };
     let maps = read_maps(&args.oracle_dir, &args.objects)?;
     if args.fit_kernel {

@@ -176,3 +176,61 @@ pub fn render(table: &Table) -> String {
 
 /// Columns apart by spaces, a rule of dashes under the header.
 const TEXT_STYLE: TableStyle = TableStyle::new().header_separator(LineStyle::none().fill('-').junction(' '));
+
+/// CSV of `rows` (JSON objects, one per CSV row) through the `csv` crate: nested fields flattened into
+/// columns named by their path (`decision.kind`, `prior.0` for the first element of `prior`), the columns
+/// the union of every row's in the order first seen; `null` and a missing field are empty cells, a string is
+/// written as it is, a number or boolean as JSON writes it. A reader gets back every JSON value's text.
+pub fn csv_of_rows(rows: &[serde_json::Value]) -> Result<String, CliError> {
+    let flat: Vec<Vec<(String, String)>> = rows
+        .iter()
+        .map(|row| {
+            let mut cells = Vec::new();
+            flatten_json("", row, &mut cells);
+            cells
+        })
+        .collect();
+    let mut columns: Vec<String> = Vec::new();
+    for (name, _) in flat.iter().flatten() {
+        if !columns.contains(name) {
+            columns.push(name.clone());
+        }
+    }
+    let mut writer = csv::Writer::from_writer(Vec::new());
+    writer.write_record(&columns)?;
+    for row in &flat {
+        let cell = |c: &String| row.iter().find(|(name, _)| name == c).map_or("", |(_, v)| v.as_str());
+        writer.write_record(columns.iter().map(cell))?;
+    }
+    super::settings::csv_text(writer)
+}
+
+/// `value`'s leaves as (path, text) cells, `prefix` the path of `value` itself.
+fn flatten_json(prefix: &str, value: &serde_json::Value, cells: &mut Vec<(String, String)>) {
+    let path = |key: &str| if prefix.is_empty() { key.to_owned() } else { format!("{prefix}.{key}") };
+    match value {
+        serde_json::Value::Object(fields) => {
+            for (key, v) in fields {
+                flatten_json(&path(key), v, cells);
+            }
+        }
+        serde_json::Value::Array(items) => {
+            for (i, v) in items.iter().enumerate() {
+                flatten_json(&path(&i.to_string()), v, cells);
+            }
+        }
+        serde_json::Value::Null => cells.push((prefix.to_owned(), String::new())),
+        serde_json::Value::String(text) => cells.push((prefix.to_owned(), text.clone())),
+        other => cells.push((prefix.to_owned(), other.to_string())),
+    }
+}
+
+/// `row` (a JSON object) with `seed` as its first field.
+pub fn with_seed(seed: u64, row: serde_json::Value) -> serde_json::Value {
+    let mut fields = serde_json::Map::new();
+    fields.insert("seed".to_owned(), seed.into());
+    if let serde_json::Value::Object(rest) = row {
+        fields.extend(rest);
+    }
+    serde_json::Value::Object(fields)
+}

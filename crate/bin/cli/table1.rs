@@ -11,9 +11,9 @@ use grasp_bandit::trial::Count;
 use rayon::prelude::*;
 use serde::Serialize;
 
-use super::args::{algorithm_parser, ObjectsArg, ParamsArgs, SeedsArg, TrialArg};
+use super::args::{algorithm_parser, Format, ObjectsArg, ParamsArgs, SeedsArg, TrialArg};
 use super::error::CliError;
-use super::output::{mean_interval, print, settings_json, Document, OutputFile, Provenance};
+use super::output::{csv_of_rows, mean_interval, print, settings_json, with_seed, Document, OutputFile, Provenance};
 use super::progress;
 
 #[derive(clap::Args)]
@@ -28,9 +28,12 @@ pub struct Args {
     /// Also write the JSON document to this file; checked before the picks start.
     #[arg(long, value_name = "FILE")]
     out: Option<PathBuf>,
-    /// Print JSON instead of the table.
+    /// Print JSON instead of the table (the same as `--format json`).
     #[arg(long)]
     json: bool,
+    /// How to print: the table, the JSON document, or CSV with one row per (seed, object).
+    #[arg(long, value_enum, default_value_t = Format::Table, conflicts_with = "json")]
+    format: Format,
     #[command(flatten)]
     trial: TrialArg,
     #[command(flatten)]
@@ -87,8 +90,15 @@ pub fn run(args: Args) -> Result<(), CliError> {
     if let Some(out) = out {
         out.write(&json)?;
     }
-    if args.json {
+    let format = if args.json { Format::Json } else { args.format };
+    if format == Format::Json {
         print(&json)
+    } else if format == Format::Csv {
+        let rows = tables
+            .iter()
+            .flat_map(|t| t.objects.iter().map(move |o| Ok(with_seed(t.seed, settings_json(o)?))))
+            .collect::<Result<Vec<_>, serde_json::Error>>()?;
+        print(&csv_of_rows(&rows)?)
     } else if tables.len() == 1 {
         print(&one_seed(&tables[0]))
     } else {
