@@ -19,4 +19,5 @@ mod perception_cli;
 mod physics_behaviour;
 mod physics_soak;
 mod settings_cli;
+mod shard_cli;
 mod usage_cli;

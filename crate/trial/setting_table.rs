@@ -302,6 +302,14 @@ pub const TRIAL_SETTING_TABLE: &[SettingSpec] = &[
         meaning: "highest friction coefficient of the rubber pads (equal to the lowest fixes it)",
         read: |s| SettingValue::Number(s.pad_friction_range[1]),
     },
+    SettingSpec {
+        name: "run_to_end",
+        unit: "",
+        allowed: Allowed::TrueOrFalse,
+        basis: Basis::Numerical,
+        meaning: "run every stage of a failed trial instead of stopping once its outcome is certain (same outcomes)",
+        read: |s| SettingValue::Bool(s.run_to_end),
+    },
 ];
 
 /// The row of the setting named `name` (`pad_friction_range[1]`), if there is one.
