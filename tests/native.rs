@@ -18,5 +18,6 @@ mod oracle_maps;
 mod perception_cli;
 mod physics_behaviour;
 mod physics_soak;
+mod settings_cli;
 mod shard_cli;
 mod usage_cli;

@@ -5,14 +5,14 @@ use std::ops::Range;
 use std::path::{Path, PathBuf};
 
 use grasp_bandit::grasp::GraspCell;
-use grasp_bandit::objects::{by_id, ObjectSpec};
+use grasp_bandit::objects::ObjectSpec;
 use grasp_bandit::perception::PerceptionSettings;
 use grasp_bandit::session::perceived_model;
 use grasp_bandit::trial::oracle::{arms, estimate_arm, report, ArmEstimate, OracleReport};
 use grasp_bandit::trial::TrialSettings;
 use rayon::prelude::*;
 
-use super::args::{ObjectsArg, SeedArg};
+use super::args::{object_by_id, ObjectsArg, SeedArg, TrialArg};
 use super::error::CliError;
 use super::output::{settings_json, Document, OutputFile, Provenance};
 use super::progress;
@@ -41,6 +41,8 @@ pub struct Args {
     /// All 1764 arms instead of the inner cells 3..=17.
     #[arg(long)]
     all_cells: bool,
+    #[command(flatten)]
+    trial: TrialArg,
     #[command(flatten)]
     shard: ShardArgs,
 }
@@ -92,13 +94,13 @@ struct Plan {
 impl Plan {
     fn new(args: &Args) -> Result<Plan, CliError> {
         let objects = match &args.object {
-            Some(id) => vec![by_id(id)?],
+            Some(id) => vec![object_by_id(id)?],
             None => args.objects.select()?,
         };
         if args.trials_per_arm == 0 {
             return Err(CliError::input("--trials-per-arm must be at least 1"));
         }
-        Ok(Plan { objects, grasps: arms(!args.all_cells), settings: TrialSettings::default() })
+        Ok(Plan { objects, grasps: arms(!args.all_cells), settings: args.trial.settings()? })
     }
 
     fn items(&self) -> usize {
