@@ -81,7 +81,7 @@ fn golden_trials_run_to_end_are_the_full_length_trials() {
 }
 
 /// Stopping once the outcome is known keeps every outcome: success, the stage and the reason are those of
-/// the trial run to its end, which it never outlasts. (tests/oracle_maps.rs checks the same on the maps'
+/// the trial run to its end, which it never outlasts. (`tests/oracle_maps.rs` checks the same on the maps'
 /// sample arms.)
 #[wasm_bindgen_test(unsupported = test)]
 fn stopping_early_keeps_every_outcome() {

@@ -12,8 +12,20 @@ use grasp_bandit::bandit::{Algorithm, OutcomeKind};
 use grasp_bandit::study::Family;
 use grasp_bandit::trial::{FailureReason, Stage};
 
-const SUBCOMMANDS: [&str; 11] =
-    ["objects", "policy", "replay", "scan", "study", "table1", "compare", "pick", "oracle", "oracle-bandit", "merge"];
+const SUBCOMMANDS: [&str; 12] = [
+    "objects",
+    "policy",
+    "replay",
+    "scan",
+    "study",
+    "table1",
+    "compare",
+    "pick",
+    "oracle",
+    "oracle-bandit",
+    "merge",
+    "settings",
+];
 
 fn stdout(output: &std::process::Output) -> String {
     String::from_utf8(output.stdout.clone()).unwrap()
@@ -74,7 +86,8 @@ fn options(command: &str) -> Vec<(String, String)> {
 fn every_flag_has_a_description() {
     for command in SUBCOMMANDS {
         let options = options(command);
-        assert!(options.len() >= 2, "{command}: {options:?}");
+        // merge takes only its part files (a positional argument): the whole run's flags are in them.
+        assert!(options.len() >= 2 || command == "merge", "{command}: {options:?}");
         for (flag, description) in &options {
             assert!(!description.is_empty(), "{command} {flag} has no description");
         }
