@@ -129,3 +129,166 @@ fn json_and_csv_carry_the_same_rows() {
         }
     }
 }
+
+/// The records of `args` run once as given and once with `--trial JSON` added (the JSON without
+/// `produced_by`, which names the arguments), and the `produced_by.settings.trial` of the second run.
+fn with_and_without(args: &[&str], trial: &str) -> (serde_json::Value, serde_json::Value, serde_json::Value) {
+    let plain = stdout_json(&grasp_bandit(args));
+    let mut changed_args = args.to_vec();
+    changed_args.extend(["--trial", trial]);
+    let changed = stdout_json(&grasp_bandit(&changed_args));
+    let (plain, _) = crate::cli_support::split_provenance(plain);
+    let (changed, produced_by) = crate::cli_support::split_provenance(changed);
+    (plain, changed, produced_by["settings"]["trial"].clone())
+}
+
+/// A 0.05 N squeeze (the default is 9 N) cannot hold the ruler: on every simulating command `--trial`
+/// reaches the picks, changes the records, and is named in `produced_by`.
+const WEAK: &str = r#"{"grip_force_n": 0.05}"#;
+
+#[test]
+fn trial_settings_change_pick_table1_and_compare() {
+    let pick = ["pick", "--object", "ruler", "--arm", "882", "--seed", "1", "--trials", "4", "--json"];
+    let (plain, weak, trial) = with_and_without(&pick, WEAK);
+    assert_ne!(plain["trials"], weak["trials"], "pick: a 0.05 N grip changed nothing");
+    assert!(plain["successes"].as_u64().unwrap() > weak["successes"].as_u64().unwrap());
+    assert_eq!(trial["grip_force_n"], 0.05);
+    // --trial-file reads the same object from a file.
+    let path = std::env::temp_dir().join(format!("grasp-bandit-trial-{}.json", std::process::id()));
+    std::fs::write(&path, WEAK).unwrap();
+    let mut from_file = pick.to_vec();
+    let path_text = path.to_str().unwrap();
+    from_file.extend(["--trial-file", path_text]);
+    let (file_records, _) = crate::cli_support::split_provenance(stdout_json(&grasp_bandit(&from_file)));
+    assert_eq!(file_records, weak, "--trial-file and --trial");
+    std::fs::remove_file(&path).unwrap();
+
+    let table1 = ["table1", "--objects", "ruler", "--seed", "1", "--json"];
+    let (plain, weak, trial) = with_and_without(&table1, WEAK);
+    assert_ne!(plain["objects"], weak["objects"], "table1: a 0.05 N grip changed nothing");
+    assert_eq!(trial["grip_force_n"], 0.05);
+
+    let compare = ["compare", "--algorithms", "pcb", "--objects", "ruler", "--seed", "1", "--json"];
+    let (plain, weak, trial) = with_and_without(&compare, WEAK);
+    assert_ne!(plain["rows"], weak["rows"], "compare: a 0.05 N grip changed nothing");
+    assert_eq!(trial["grip_force_n"], 0.05);
+}
+
+#[test]
+fn trial_settings_change_the_oracle_map() {
+    // The coarsest timestep keeps the two maps' 900 picks each quick; only the grip differs between them.
+    let dir = std::env::temp_dir().join(format!("grasp-bandit-oracle-trial-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let map = |name: &str, trial: &str| {
+        let path = dir.join(name);
+        let path_text = path.to_str().unwrap().to_owned();
+        let args = ["oracle", "--object", "ruler", "--trials-per-arm", "1", "--seed", "1", "--out", &path_text];
+        let mut args = args.to_vec();
+        args.extend(["--trial", trial]);
+        let out = grasp_bandit(&args);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        serde_json::from_str::<serde_json::Value>(&std::fs::read_to_string(&path).unwrap()).unwrap()
+    };
+    let coarse = map("coarse.json", r#"{"timestep_s": 0.016666668}"#);
+    let weak = map("weak.json", r#"{"timestep_s": 0.016666668, "grip_force_n": 0.05}"#);
+    std::fs::remove_dir_all(&dir).unwrap();
+    assert_ne!(coarse["rates"], weak["rates"], "oracle: a 0.05 N grip changed nothing");
+    assert_eq!(weak["produced_by"]["settings"]["trial"]["grip_force_n"], 0.05);
+    assert_eq!(coarse["produced_by"]["settings"]["trial"]["grip_force_n"], 9.0);
+}
+
+/// Mistakes a person makes are forgiven or answered with what was meant.
+#[test]
+fn object_ids_and_lists_forgive_and_suggest() {
+    use crate::cli_support::{assert_bad_input, assert_usage_error};
+    // Capitals, spaces around list items and underscores for hyphens name the same objects.
+    let exact = stdout_json(&grasp_bandit(&["scan", "--object", "garlic-press", "--seed", "2", "--json"]));
+    let loose = stdout_json(&grasp_bandit(&["scan", "--object", " Garlic_Press", "--seed", "2", "--json"]));
+    let (exact, _) = crate::cli_support::split_provenance(exact);
+    let (loose, _) = crate::cli_support::split_provenance(loose);
+    assert_eq!(exact, loose, "` Garlic_Press` is `garlic-press`");
+    let some = ["oracle-bandit", "--runs", "2", "--algorithms", "pcb", "--json", "--objects"];
+    let listed = |list: &str| {
+        let mut args = some.to_vec();
+        args.push(list);
+        let (body, _) = crate::cli_support::split_provenance(stdout_json(&grasp_bandit(&args)));
+        body
+    };
+    assert_eq!(listed("ruler,mug"), listed("Ruler, mug,"), "a list with spaces, capitals and a trailing comma");
+    // A typo gets the nearest id, not the list of 30.
+    let typo = grasp_bandit(&["pick", "--object", "rular", "--arm", "1"]);
+    assert_bad_input(&typo, "unknown object id `rular`; did you mean `ruler`?");
+    assert!(!String::from_utf8_lossy(&typo.stderr).contains("brush"), "no list of every id");
+    let far = grasp_bandit(&["pick", "--object", "teapot", "--arm", "1"]);
+    assert_bad_input(&far, "unknown object id `teapot`; `grasp-bandit objects` lists the ids");
+    // A wrong JSON type names its field, as the package does; a misspelt setting gets the nearest name.
+    let typed = grasp_bandit(&["table1", "--trial", r#"{"grip_force_n": "4.5"}"#]);
+    assert_usage_error(&typed, &[r#"grip_force_n must be a number, got "4.5""#]);
+    let pad = grasp_bandit(&["table1", "--trial", r#"{"pad": "soft"}"#]);
+    assert_usage_error(&pad, &[r#"pad must be one of "rubber", "hard_round", got "soft""#]);
+    let name = grasp_bandit(&["table1", "--trial", r#"{"grip_force": 4}"#]);
+    assert_usage_error(&name, &[r#"no trial setting "grip_force" (did you mean "grip_force_n"?)"#]);
+}
+
+/// Every (path, text) leaf of a JSON value, as a reader of the CSV expects its cells.
+fn leaves(prefix: &str, value: &serde_json::Value, out: &mut Vec<(String, String)>) {
+    let path = |k: &str| if prefix.is_empty() { k.to_owned() } else { format!("{prefix}.{k}") };
+    match value {
+        serde_json::Value::Object(m) => m.iter().for_each(|(k, v)| leaves(&path(k), v, out)),
+        serde_json::Value::Array(a) => a.iter().enumerate().for_each(|(i, v)| leaves(&path(&i.to_string()), v, out)),
+        serde_json::Value::Null => out.push((prefix.to_owned(), String::new())),
+        serde_json::Value::String(s) => out.push((prefix.to_owned(), s.clone())),
+        other => out.push((prefix.to_owned(), other.to_string())),
+    }
+}
+
+/// The CSV of `args` read back: each row's cells by column name.
+fn csv_rows(args: &[&str]) -> Vec<std::collections::HashMap<String, String>> {
+    let out = grasp_bandit(args);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let mut reader = csv::Reader::from_reader(out.stdout.as_slice());
+    let header: Vec<String> = reader.headers().unwrap().iter().map(str::to_owned).collect();
+    reader.records().map(|r| header.iter().cloned().zip(r.unwrap().iter().map(str::to_owned)).collect()).collect()
+}
+
+/// `--format csv` of table1 (one row per seed and object) and compare (per seed and algorithm), parsed
+/// back, is the JSON document's rows: every leaf of every row is its cell.
+#[test]
+fn csv_parsed_back_is_the_json() {
+    let table1 = ["table1", "--objects", "ruler,whiteout", "--seeds", "1-2", "--max-tries", "5"];
+    let compare =
+        ["compare", "--algorithms", "pcb,uniform", "--objects", "whiteout", "--seeds", "1-2", "--max-tries", "5"];
+    for (args, list) in [(&table1[..], "objects"), (&compare[..], "algorithms")] {
+        let mut json_args = args.to_vec();
+        json_args.push("--json");
+        let document = stdout_json(&grasp_bandit(&json_args));
+        let mut csv_args = args.to_vec();
+        csv_args.extend(["--format", "csv"]);
+        let rows = csv_rows(&csv_args);
+        let expected: Vec<&serde_json::Value> = document["runs"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .flat_map(|run| run[list].as_array().unwrap().iter().map(move |row| (run, row)))
+            .map(|(run, row)| {
+                assert!(run["seed"].is_u64());
+                row
+            })
+            .collect();
+        assert_eq!(rows.len(), expected.len(), "{args:?}: one CSV row per JSON row");
+        let seeds: Vec<String> = document["runs"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .flat_map(|run| run[list].as_array().unwrap().iter().map(|_| run["seed"].to_string()))
+            .collect();
+        for ((row, json), seed) in rows.iter().zip(expected).zip(seeds) {
+            assert_eq!(row["seed"], seed);
+            let mut cells = Vec::new();
+            leaves("", json, &mut cells);
+            for (path, text) in cells {
+                assert_eq!(row.get(&path), Some(&text), "{args:?}: column {path}");
+            }
+        }
+    }
+}

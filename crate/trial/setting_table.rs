@@ -302,6 +302,14 @@ pub const TRIAL_SETTING_TABLE: &[SettingSpec] = &[
         meaning: "highest friction coefficient of the rubber pads (equal to the lowest fixes it)",
         read: |s| SettingValue::Number(s.pad_friction_range[1]),
     },
+    SettingSpec {
+        name: "run_to_end",
+        unit: "",
+        allowed: Allowed::TrueOrFalse,
+        basis: Basis::Numerical,
+        meaning: "run every stage of a failed trial instead of stopping once its outcome is certain (same outcomes)",
+        read: |s| SettingValue::Bool(s.run_to_end),
+    },
 ];
 
 /// The row of the setting named `name` (`pad_friction_range[1]`), if there is one.
@@ -363,7 +371,7 @@ impl Allowed {
         let Allowed::Range { lo, hi } = *self else {
             return match self {
                 Allowed::OneOf(values) => {
-                    let names: Vec<String> = values.iter().map(|v| v.name()).collect();
+                    let names: Vec<String> = values.iter().map(SettingValue::name).collect();
                     format!("one of {}", names.join(", "))
                 }
                 _ => "true or false".to_owned(),
