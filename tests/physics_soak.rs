@@ -53,7 +53,9 @@ fn a_thousand_random_picks_stay_physical() {
             assert!(r.lowest_object_m > -0.02, "{what}: object sank {} m into the table", r.lowest_object_m);
             assert!(r.rest_bottom_m > -0.003, "{what}: object rests {} m inside the table", r.rest_bottom_m);
             assert!(r.max_finger_drift_m < 0.005, "{what}: finger left its joint axis by {} m", r.max_finger_drift_m);
-            assert!(r.simulated_s > 0.5 && r.simulated_s < 6.0, "{what}: simulated {} s", r.simulated_s);
+            // A miss ends once the fingers have shut on nothing (the early exit): after the settle, the
+            // descent and part of the close, about half a second at the least.
+            assert!(r.simulated_s > 0.3 && r.simulated_s < 6.0, "{what}: simulated {} s", r.simulated_s);
             assert!(
                 r.displacement_m.is_finite() && r.displacement_m < 1.0,
                 "{what}: object flew {} m",

@@ -230,6 +230,18 @@ impl Scene {
             .map(|toi| start_z - toi)
     }
 
+    /// True when a finger (its pad or its plate) is in contact with some part of the object (after the
+    /// last step).
+    pub fn fingers_touch_object(&self) -> bool {
+        let g = &self.gripper;
+        let fingers = g.finger_colliders.iter().chain(g.plate_colliders.iter().flatten());
+        fingers.into_iter().any(|f| {
+            self.object_colliders
+                .iter()
+                .any(|c| self.world.narrow_phase.contact_pair(*f, *c).is_some_and(ContactPair::has_any_active_contact))
+        })
+    }
+
     /// True when some part of the object is in contact with the table (after the last step).
     pub fn object_touches_table(&self) -> bool {
         self.object_colliders.iter().any(|c| {

@@ -246,11 +246,11 @@ impl<'a> Pick<'a> {
                 self.follow(Move::vertical(here, DESCENT_BACK_OFF_M, arm));
             }
 
-            // Fingers that have shut on nothing stay shut under the closing force, so a shut gripper
-            // decides the close, the lift and the shake at once (Self::follow_unless).
+            // Fingers that have shut on nothing and touch nothing stay so under the closing force, so
+            // that state decides the close, the lift and the shake at once (Self::follow_unless).
             self.stage = Stage::Close;
             self.scene.command(FingerCommand::Close { force_n });
-            self.hold_unless(CLOSE_S, Self::shut);
+            self.hold_unless(CLOSE_S, Self::out_of_fingers);
             grip_gap_m = self.scene.gripper.gap_m(&self.scene.world);
             if self.shut() {
                 break 'trial (Stage::Close, Some(FailureReason::Missed));
@@ -259,21 +259,21 @@ impl<'a> Pick<'a> {
 
             // 3. Lift and shake.
             self.stage = Stage::Lift;
-            if self.follow_unless(Move::vertical(grip_pose, s.lift_m, arm), Self::shut) || !self.held() {
+            if self.follow_unless(Move::vertical(grip_pose, s.lift_m, arm), Self::out_of_fingers) || !self.held() {
                 break 'trial (Stage::Lift, Some(FailureReason::SlippedOnLift));
             }
             let lifted = self.palm;
             self.stage = Stage::Shake;
             for _ in 0..2 {
-                if self.follow_unless(Move::vertical(lifted, s.shake_stroke_m, arm), Self::shut) {
+                if self.follow_unless(Move::vertical(lifted, s.shake_stroke_m, arm), Self::out_of_fingers) {
                     break 'trial (Stage::Shake, Some(FailureReason::DroppedInShake));
                 }
                 let top = self.palm;
-                if self.follow_unless(Move::vertical(top, -s.shake_stroke_m, arm), Self::shut) {
+                if self.follow_unless(Move::vertical(top, -s.shake_stroke_m, arm), Self::out_of_fingers) {
                     break 'trial (Stage::Shake, Some(FailureReason::DroppedInShake));
                 }
             }
-            if self.hold_unless(HOLD_AFTER_SHAKE_S, Self::shut) || !self.held() {
+            if self.hold_unless(HOLD_AFTER_SHAKE_S, Self::out_of_fingers) || !self.held() {
                 break 'trial (Stage::Shake, Some(FailureReason::DroppedInShake));
             }
 
@@ -340,6 +340,14 @@ impl<'a> Pick<'a> {
     /// The fingers have closed past Ein's threshold: nothing is between them.
     fn shut(&self) -> bool {
         self.scene.gripper.gap_m(&self.scene.world) < self.scene.gripper.closed_gap_m()
+    }
+
+    /// The fingers are shut and touch no part of the object: the object is out of them for good, the
+    /// state in which the trial stops early ([`Self::follow_unless`]). The gap alone is not enough: at a
+    /// long step (1/60 s) the pads squeeze a thin mug rim below the closed gap for a step and open on it
+    /// again (measured: 5 of 20 mug picks that hold to the end dipped so in the shake).
+    fn out_of_fingers(&self) -> bool {
+        self.shut() && !self.scene.fingers_touch_object()
     }
 
     /// One step of the trial's timestep.

@@ -91,7 +91,7 @@ pub struct TrialSettings {
     /// Run every stage to its end, and let the object come to rest after a failure, as the trial did
     /// before it stopped early (`false` by default). A trial stops as soon as its outcome is certain: the
     /// close once the fingers have shut on nothing, the lift and the shake once the fingers have shut
-    /// (the object is out of them), and a failed trial ends there. The outcome (success, stage, reason)
+    /// and touch no part of the object (it is out of them), and a failed trial ends there. The outcome (success, stage, reason)
     /// is the same either way (`tests/physics_trial.rs`); the record's end-of-trial figures
     /// (`displacement_m`, `rotation_rad`, `needs_reset`, `rest_bottom_m`, `simulated_s`) describe the
     /// object where the trial ended, so set this for them to describe it at rest after every stage has
