@@ -216,12 +216,14 @@ fn partial_trial_settings_change_the_picks() {
     let many = |trial: JsValue| -> PickReport {
         wasm::pick_many("ruler".into(), num(882.0), num(1.0), num(4.0), trial).unwrap().to_rust().unwrap()
     };
-    let weak = many(js(r#"{"grip_force_n": 0.5}"#));
+    // 0.05 N a finger: the pads' friction (about 0.07 N) cannot carry the 34 g ruler's 0.33 N (0.5 N still
+    // holds it).
+    let weak = many(js(r#"{"grip_force_n": 0.05}"#));
     let default = many(JsValue::UNDEFINED);
-    assert_ne!(weak, default, "a 0.5 N grip changed nothing");
+    assert_ne!(weak, default, "a 0.05 N grip changed nothing");
     let object = grasp_bandit::objects::by_id("ruler").unwrap();
     let grasp = GraspCell::from_arm(882).unwrap();
     let height_m = grasp_bandit::session::perceived_height_m(&object, 1, grasp).unwrap();
-    let settings = TrialSettings { grip_force_n: 0.5, ..TrialSettings::default() };
+    let settings = TrialSettings { grip_force_n: 0.05, ..TrialSettings::default() };
     assert_eq!(weak, grasp_bandit::trial::pick_many(&object, grasp, height_m, &settings, 1, 4).unwrap());
 }
