@@ -27,7 +27,7 @@ fn trial_settings(value: &JsValue) -> Result<TrialSettings, JsError> {
 
 /// One simulated pick of object `objectId` at arm `arm` (at the height the scan of a session with `seed`
 /// gives the arm's cell), with the bodies' poses over time for animation. `seed`: a Number up to 2^53 - 1
-/// or a BigInt. `trial`: optional trial settings, any field left out keeps its default.
+/// or a BigInt. `trial`: optional trial settings; a field left out keeps its default.
 #[wasm_bindgen(js_name = pickTrial)]
 pub fn pick_trial(
     #[wasm_bindgen(js_name = objectId, unchecked_param_type = "string")] object_id: JsValue,
