@@ -6,7 +6,7 @@ drift of the shared machine's speed hits both alike, and takes the ratio pair by
 system of the finished child, as the kernel accounts them) and wall seconds. Prints the median ratio with
 the smallest and largest pair. Standard library only.
 
-    benches/paired.py --new target/release/grasp-bandit --baseline /tmp/base/target/release/grasp-bandit \\
+    benches/paired.py --new target/release/grasp-bandit --baseline ../baseline/target/release/grasp-bandit \\
         --rounds 5 -- table1 --seed 1
 
 Every argument after `--` goes to both binaries. Each command's output is discarded; a non-zero exit
